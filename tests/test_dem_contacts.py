@@ -292,13 +292,6 @@ def test_oblique_sliding(tmp_path: Path, angle: float) -> None:
     assert -h[-1, 5] == pytest.approx(spin_theory, rel=5e-3)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="tangential history/bonded: in damped sliding the stored spring carries the "
-    "damping force, and as the stiffness grows at onset it pushes the sphere forward "
-    "(~10 % of the contact): 0.75 of the Coulomb impulse at 85 deg (stock history: "
-    "1.27); see docs/dem_verification.md section 1. Remove this mark once fixed.",
-)
 def test_oblique_sliding_damped(tmp_path: Path) -> None:
     """The shotcrete aggregate grazing steel (85 deg, e 0.35, mu 1.0) obeys Coulomb.
 

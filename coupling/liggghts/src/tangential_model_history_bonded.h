@@ -86,14 +86,11 @@ namespace ContactModels
         const double FtMag = vectorMag3D(Ft);
         if (!bonded && FtMag > FtLimit)
         {
-            // slip: the force is the limit, and the spring is reset so that spring plus
-            // damping give it
+            // slip: the force is the limit; the spring alone is set to it (no damping is
+            // stored, else the growing stiffness at onset turns it into a forward push)
             vectorScalarMult3D(Ft, FtLimit / FtMag);
             if (sidata.computeflag && sidata.shearupdate)
-            {
-                vectorAddMultiple3D(Ft, sidata.gammat, vtr, shear);
-                vectorScalarMult3D(shear, -1.0 / kt);
-            }
+                vectorScalarMult3D(Ft, -1.0 / kt, shear);
         }
 
         // torque of the tangential force about each centre, lever arms cri and crj
