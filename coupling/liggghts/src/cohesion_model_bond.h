@@ -334,7 +334,7 @@ namespace ContactModels
                     {
                         double point[3];
                         contactPoint(c, point);
-                        events_->bondBroken(c.i, c.j, c.mesh ? events_->wallIndex(c.mesh) : -1, point, sigma, tau,
+                        events_->bondBroken(c.i, c.j, point, sigma, tau,
                                             update->get_cur_time() - h[FORMATION_TIME]);
                     }
                     for (int s = FN; s < FORMATION_TIME; s++) h[s] = 0.0;

@@ -92,15 +92,9 @@ std::string jsonList(const std::vector<std::string> &words)
 const char *FixCollisionEvents::contactSlotName(int slot)
 {
     static const char *const names[N_CONTACT_SLOTS] = {
-        "eventLastStep", "eventOnsetTime", "eventDuration", "eventX", "eventY", "eventZ",
-        "eventVx", "eventVy", "eventVz", "eventVn", "eventPeakFn"};
+        "eventLastStep", "eventOnsetStep", "eventOnsetTime", "eventOnset0", "eventOnset1",
+        "eventOnset2", "eventOnset3"};
     return names[slot];
-}
-
-// the relative velocity changes sign when a pair is seen from the other particle
-int FixCollisionEvents::contactSlotNewtonFlag(int slot)
-{
-    return (slot == VX || slot == VY || slot == VZ) ? 1 : 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -337,63 +331,31 @@ bool FixCollisionEvents::recordsPair(int i, int j) const
 
 /* ---------------------------------------------------------------------- */
 
+// one record of a contact from its state (see ContactSlot)
+void FixCollisionEvents::contactRecord(int kind, int idI, int idJ, double diameterI,
+                                       const double *state, int flags, Record &rec) const
+{
+    rec.kind = kind;
+    rec.flags = flags;
+    rec.idI = idI;
+    rec.idJ = idJ;
+    rec.time = state[ONSET_TIME];
+    for (int k = 0; k < 3; k++)
+    {
+        rec.x[k] = packed(state, X + k);
+        rec.v[k] = packed(state, VX + k);
+    }
+    rec.diameterI = diameterI;
+    rec.value1 = -packed(state, VN);
+    rec.value2 = packed(state, PEAK_FN);
+    rec.value3 = (state[LAST_STEP] - state[ONSET_STEP] + 1.0) * update->dt;
+}
+
 void FixCollisionEvents::pairRecord(int i, int j, const double *h, int flags, Record &rec) const
 {
     const int *tag = atom->tag;
-    const bool iFirst = tag[i] < tag[j];
-    const int I = iFirst ? i : j;
-    const double sign = iFirst ? 1.0 : -1.0;  // stored velocity is v_i - v_j
-    rec.kind = PARTICLE_PARTICLE;
-    rec.flags = flags;
-    rec.idI = tag[I];
-    rec.idJ = tag[iFirst ? j : i];
-    rec.time = h[ONSET_TIME];
-    for (int k = 0; k < 3; k++)
-    {
-        rec.x[k] = h[X + k];
-        rec.v[k] = sign * h[VX + k];
-    }
-    rec.diameterI = 2.0 * atom->radius[I];
-    rec.value1 = -h[VN];
-    rec.value2 = h[PEAK_FN];
-    rec.value3 = h[DURATION];
-}
-
-// the copy under owned particle i stores v_i - v_partner; i has the smaller id
-void FixCollisionEvents::partnerRecord(int i, int partnerTag, const double *h, Record &rec) const
-{
-    rec.kind = PARTICLE_PARTICLE;
-    rec.flags = 0;
-    rec.idI = atom->tag[i];
-    rec.idJ = partnerTag;
-    rec.time = h[ONSET_TIME];
-    for (int k = 0; k < 3; k++)
-    {
-        rec.x[k] = h[X + k];
-        rec.v[k] = h[VX + k];
-    }
-    rec.diameterI = 2.0 * atom->radius[i];
-    rec.value1 = -h[VN];
-    rec.value2 = h[PEAK_FN];
-    rec.value3 = h[DURATION];
-}
-
-void FixCollisionEvents::wallRecord(int wall, int i, const double *s, int flags, Record &rec) const
-{
-    rec.kind = wall == NOZZLE_WALL ? PARTICLE_NOZZLE_WALL : PARTICLE_SPRAYED_WALL;
-    rec.flags = flags;
-    rec.idI = atom->tag[i];
-    rec.idJ = -1;
-    rec.time = s[ONSET_TIME];
-    for (int k = 0; k < 3; k++)
-    {
-        rec.x[k] = s[X + k];
-        rec.v[k] = s[VX + k];
-    }
-    rec.diameterI = 2.0 * atom->radius[i];
-    rec.value1 = -s[VN];
-    rec.value2 = s[PEAK_FN];
-    rec.value3 = s[DURATION];
+    const int I = tag[i] < tag[j] ? i : j;
+    contactRecord(PARTICLE_PARTICLE, tag[I], tag[I == i ? j : i], 2.0 * atom->radius[I], h, flags, rec);
 }
 
 void FixCollisionEvents::particleEvent(int kind, int i, double value1)
@@ -449,7 +411,7 @@ void FixCollisionEvents::closeEndedPairsInPartners(double before, bool leaving)
             if (h[LAST_STEP] >= before && !gone) continue;
             if (tag[i] < partnerTag)
             {
-                partnerRecord(i, partnerTag, h, rec);
+                contactRecord(PARTICLE_PARTICLE, tag[i], partnerTag, 2.0 * atom->radius[i], h, 0, rec);
                 append(rec);
             }
             h[LAST_STEP] = 0.0;
@@ -496,7 +458,8 @@ void FixCollisionEvents::closeEndedWallContacts(double before, bool leaving)
             double *s = state[i];
             if (s[LAST_STEP] == 0.0) continue;
             if (s[LAST_STEP] >= before && !(leaving && (bits(flags, i) & LEFT_BIT))) continue;
-            wallRecord(w, i, s, 0, rec);
+            contactRecord(w == NOZZLE_WALL ? PARTICLE_NOZZLE_WALL : PARTICLE_SPRAYED_WALL, atom->tag[i], -1,
+                          2.0 * atom->radius[i], s, 0, rec);
             append(rec);
             s[LAST_STEP] = 0.0;
         }
@@ -641,7 +604,8 @@ void FixCollisionEvents::writeTail()
         for (int i = 0; i < nlocal; i++)
             if (state[i][LAST_STEP] != 0.0)
             {
-                wallRecord(w, i, state[i], 1, rec);
+                contactRecord(w == NOZZLE_WALL ? PARTICLE_NOZZLE_WALL : PARTICLE_SPRAYED_WALL,
+                              atom->tag[i], -1, 2.0 * atom->radius[i], state[i], 1, rec);
                 append(rec);
             }
     }
@@ -676,87 +640,65 @@ void FixCollisionEvents::arrive(int i)
     particleEvent(ARRIVED, i);
 }
 
-void FixCollisionEvents::pairContactStep(int i, int j, const double *en, double cri, double vn,
-                                         double *h)
+// first step of a pair contact (the previous one, if not written yet, has ended)
+void FixCollisionEvents::pairOnset(int i, int j, const double *en, double cri, double vn, double *h)
 {
-    const double step = double(update->ntimestep);
-    if (h[LAST_STEP] == 0.0 || h[LAST_STEP] != step - 1.0)
-    {
-        if (h[LAST_STEP] != 0.0 && recordsPair(i, j))
-        {
-            Record rec;
-            pairRecord(i, j, h, 0, rec);
-            append(rec);
-        }
-        double **x = atom->x;
-        double **v = atom->v;
-        h[ONSET_TIME] = now();
-        h[DURATION] = 0.0;
-        for (int k = 0; k < 3; k++)
-        {
-            h[X + k] = x[i][k] - cri * en[k];
-            h[VX + k] = v[i][k] - v[j][k];
-        }
-        h[VN] = vn;
-        h[PEAK_FN] = -DBL_MAX;
-
-        // touching the deposit is arriving
-        const double *flags = flags_->vector_atom;
-        if (bits(flags, j) & DEPOSITED_BIT) arrive(i);
-        if (j < atom->nlocal && (bits(flags, i) & DEPOSITED_BIT)) arrive(j);
-    }
-    h[LAST_STEP] = step;
-    h[DURATION] += update->dt;
-}
-
-void FixCollisionEvents::pairContactPeak(double Fn, double *h)
-{
-    if (Fn > h[PEAK_FN]) h[PEAK_FN] = Fn;
-}
-
-void FixCollisionEvents::wallContactStep(int wall, int i, const double *en, double r, double vn)
-{
-    double *s = wallState_[wall]->array_atom[i];
-    const double step = double(update->ntimestep);
-    if (s[LAST_STEP] == step) return;  // this particle touched another triangle of the wall already
-    if (s[LAST_STEP] == 0.0 || s[LAST_STEP] != step - 1.0)
+    if (h[LAST_STEP] != 0.0 && recordsPair(i, j))
     {
         Record rec;
-        if (s[LAST_STEP] != 0.0)
-        {
-            wallRecord(wall, i, s, 0, rec);
-            append(rec);
-        }
-        double **x = atom->x;
-        double **v = atom->v;
-        s[ONSET_TIME] = now();
-        s[DURATION] = 0.0;
-        for (int k = 0; k < 3; k++)
-        {
-            s[X + k] = x[i][k] - r * en[k];
-            s[VX + k] = v[i][k];
-        }
-        s[VN] = vn;
-        s[PEAK_FN] = -DBL_MAX;
-        if (wall == SPRAYED_WALL)
-        {
-            double *flags = flags_->vector_atom;
-            if (!(bits(flags, i) & TOUCHED_SPRAYED_WALL_BIT))
-            {
-                flags[i] = bits(flags, i) | TOUCHED_SPRAYED_WALL_BIT;
-                particleEvent(FIRST_SPRAYED_WALL_CONTACT, i);
-            }
-            arrive(i);
-        }
+        pairRecord(i, j, h, 0, rec);
+        append(rec);
     }
-    s[LAST_STEP] = step;
-    s[DURATION] += update->dt;
+    double **x = atom->x;
+    double **v = atom->v;
+    const double sign = atom->tag[i] < atom->tag[j] ? 1.0 : -1.0;  // v_I - v_J
+    h[ONSET_STEP] = double(update->ntimestep);
+    h[ONSET_TIME] = now();
+    for (int k = 0; k < 3; k++)
+    {
+        setPacked(h, X + k, x[i][k] - cri * en[k]);  // middle of the overlap
+        setPacked(h, VX + k, sign * (v[i][k] - v[j][k]));
+    }
+    setPacked(h, VN, vn);
+    setPacked(h, PEAK_FN, -FLT_MAX);
+
+    // touching the deposit is arriving
+    const double *flags = flags_->vector_atom;
+    if (bits(flags, j) & DEPOSITED_BIT) arrive(i);
+    if (j < atom->nlocal && (bits(flags, i) & DEPOSITED_BIT)) arrive(j);
 }
 
-void FixCollisionEvents::wallContactPeak(int wall, int i, double Fn)
+// first step of a contact of particle i with a wall (over any of its triangles)
+void FixCollisionEvents::wallOnset(int wall, int i, const double *en, double r, double vn, double *s)
 {
-    double *s = wallState_[wall]->array_atom[i];
-    if (Fn > s[PEAK_FN]) s[PEAK_FN] = Fn;
+    const int kind = wall == NOZZLE_WALL ? PARTICLE_NOZZLE_WALL : PARTICLE_SPRAYED_WALL;
+    if (s[LAST_STEP] != 0.0)
+    {
+        Record rec;
+        contactRecord(kind, atom->tag[i], -1, 2.0 * atom->radius[i], s, 0, rec);
+        append(rec);
+    }
+    double **x = atom->x;
+    double **v = atom->v;
+    s[ONSET_STEP] = double(update->ntimestep);
+    s[ONSET_TIME] = now();
+    for (int k = 0; k < 3; k++)
+    {
+        setPacked(s, X + k, x[i][k] - r * en[k]);  // on the wall
+        setPacked(s, VX + k, v[i][k]);
+    }
+    setPacked(s, VN, vn);
+    setPacked(s, PEAK_FN, -FLT_MAX);
+    if (wall == SPRAYED_WALL)
+    {
+        double *flags = flags_->vector_atom;
+        if (!(bits(flags, i) & TOUCHED_SPRAYED_WALL_BIT))
+        {
+            flags[i] = bits(flags, i) | TOUCHED_SPRAYED_WALL_BIT;
+            particleEvent(FIRST_SPRAYED_WALL_CONTACT, i);
+        }
+        arrive(i);
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -791,10 +733,9 @@ void FixCollisionEvents::bondFormed(int i, int j, int wall, const double *point)
     append(rec);
 }
 
-void FixCollisionEvents::bondBroken(int i, int j, int wall, const double *point,
-                                    double sigma, double tau, double age)
+void FixCollisionEvents::bondBroken(int i, int j, const double *point, double sigma, double tau,
+                                    double age)
 {
-    (void)wall;
     if (j >= 0 && !recordsPair(i, j)) return;
     const int *tag = atom->tag;
     const int I = (j >= 0 && tag[j] < tag[i]) ? j : i;

@@ -35,9 +35,12 @@ FixStyle(collision/events,FixCollisionEvents)
 #define LMP_FIX_COLLISION_EVENTS_H
 
 #include <stdio.h>
+#include <string.h>
 #include <string>
 #include <vector>
 #include "fix.h"
+#include "fix_property_atom.h"
+#include "update.h"
 
 namespace LAMMPS_NS {
 
@@ -50,13 +53,14 @@ class FixCollisionEvents : public Fix {
   };
   enum Wall { NOZZLE_WALL = 0, SPRAYED_WALL = 1, N_WALLS = 2 };
 
-  // contact state, per pair in its contact history and per particle and wall in
-  // fix property/atom "collisionEventsWall"; LAST_STEP == 0: no open contact
-  enum ContactSlot {
-    LAST_STEP = 0, ONSET_TIME, DURATION, X, Y, Z, VX, VY, VZ, VN, PEAK_FN, N_CONTACT_SLOTS
-  };
+  // State of one open contact, per pair in its contact history and per particle and
+  // wall in fix property/atom collisionEvents{Nozzle,Sprayed}Wall. LAST_STEP == 0: none.
+  // The onset data are float32 (as in the record), packed two to a history value; the
+  // relative velocity is v_I - v_J with I the smaller id, so that no value changes sign
+  // when the pair is seen from the other particle (newton flag 0 for every slot).
+  enum ContactSlot { LAST_STEP = 0, ONSET_STEP, ONSET_TIME, PACKED, N_CONTACT_SLOTS = PACKED + 4 };
+  enum PackedValue { X = 0, Y, Z, VX, VY, VZ, VN, PEAK_FN, N_PACKED };
   static const char *contactSlotName(int slot);
-  static int contactSlotNewtonFlag(int slot);
 
   FixCollisionEvents(class LAMMPS *, int, char **);
   ~FixCollisionEvents();
@@ -73,17 +77,31 @@ class FixCollisionEvents : public Fix {
   // --- called by the contact models (update passes only) ---
   // surface model "events", pair instance: history slots of this contact
   void registerPairHistory(int offset);
-  // cri: distance from the centre of i to the contact point
-  void pairContactStep(int i, int j, const double *en, double cri, double vn, double *hist);
-  void pairContactPeak(double Fn, double *hist);
+  // cri: distance from the centre of i to the contact point; hist: the 7 slots
+  inline void pairContactStep(int i, int j, const double *en, double cri, double vn, double *hist)
+  {
+    const double step = double(update->ntimestep);
+    if (hist[LAST_STEP] == 0.0 || hist[LAST_STEP] != step - 1.0) pairOnset(i, j, en, cri, vn, hist);
+    hist[LAST_STEP] = step;
+  }
+  static inline void contactPeak(double Fn, double *state)
+  {
+    if (Fn > packed(state, PEAK_FN)) setPacked(state, PEAK_FN, Fn);
+  }
   // surface model "events", wall instance; wall = wallIndex(mesh of the contact), or -1
   int wallIndex(const Fix *mesh) const;
-  void wallContactStep(int wall, int i, const double *en, double r, double vn);
-  void wallContactPeak(int wall, int i, double Fn);
+  inline double *wallState(int wall, int i) const { return wallState_[wall]->array_atom[i]; }
+  inline void wallContactStep(int wall, int i, const double *en, double r, double vn)
+  {
+    double *state = wallState(wall, i);
+    const double step = double(update->ntimestep);
+    if (state[LAST_STEP] == step) return;  // touched another triangle of this wall already
+    if (state[LAST_STEP] == 0.0 || state[LAST_STEP] != step - 1.0) wallOnset(wall, i, en, r, vn, state);
+    state[LAST_STEP] = step;
+  }
   // cohesion model "bond"; j = -1 for a bond to a wall (wall = wallIndex(mesh) or -1)
   void bondFormed(int i, int j, int wall, const double *point);
-  void bondBroken(int i, int j, int wall, const double *point,
-                  double sigma, double tau, double age);
+  void bondBroken(int i, int j, const double *point, double sigma, double tau, double age);
 
  private:
   struct Record {
@@ -106,7 +124,7 @@ class FixCollisionEvents : public Fix {
   class PairGran *pair_;
   int pairOffset_;                   // -1: pair style has no surface model "events"
   class FixPropertyAtom *flags_;     // per particle: bits of the rebound bookkeeping
-  class FixPropertyAtom *wallState_[N_WALLS]; // per particle and wall: N_CONTACT_SLOTS
+  FixPropertyAtom *wallState_[N_WALLS]; // per particle and wall: N_CONTACT_SLOTS
   class FixPropertyAtom *bondCount_;
   bool needGhostFlags_;
 
@@ -116,10 +134,23 @@ class FixCollisionEvents : public Fix {
   void writeTail();
   double now() const;
   bool recordsPair(int i, int j) const;
+  static inline float packed(const double *state, int k)
+  {
+    float value;
+    memcpy(&value, reinterpret_cast<const char *>(state + PACKED) + k * sizeof(float), sizeof(float));
+    return value;
+  }
+  static inline void setPacked(double *state, int k, double value)
+  {
+    const float f = float(value);
+    memcpy(reinterpret_cast<char *>(state + PACKED) + k * sizeof(float), &f, sizeof(float));
+  }
+  void pairOnset(int i, int j, const double *en, double cri, double vn, double *hist);
+  void wallOnset(int wall, int i, const double *en, double r, double vn, double *state);
+  void contactRecord(int kind, int idI, int idJ, double diameterI, const double *state, int flags,
+                     Record &rec) const;
   void pairRecord(int i, int j, const double *hist, int flags, Record &rec) const;
-  void wallRecord(int wall, int i, const double *state, int flags, Record &rec) const;
   void particleEvent(int kind, int i, double value1 = 0.0);
-  void partnerRecord(int i, int partnerTag, const double *hist, Record &rec) const;
   void closeEndedPairsInPartners(double before, bool leaving);
   void closeEndedPairsInList(double before);
   void closeEndedWallContacts(double before, bool leaving);

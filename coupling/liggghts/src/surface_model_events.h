@@ -5,7 +5,7 @@
     (inherited, unchanged) plus the detection of collision events for
     fix collision/events: onset of a contact, its impact normal speed and
     its peak normal force (normal model force, read after all models ran).
-    Pair contacts keep this state in their contact history (11 slots, see
+    Pair contacts keep this state in their contact history (7 slots, see
     FixCollisionEvents::ContactSlot); wall contacts keep it per particle and
     per wall in the fix, so a particle sliding over several triangles of one
     mesh is one contact. Which wall a mesh is (nozzle, sprayed) is told to
@@ -55,7 +55,7 @@ namespace ContactModels
             typedef FixCollisionEvents FCE;
             historyOffset_ = hsetup->add_history_value(FCE::contactSlotName(0), "0");
             for (int s = 1; s < FCE::N_CONTACT_SLOTS; s++)
-                hsetup->add_history_value(FCE::contactSlotName(s), FCE::contactSlotNewtonFlag(s) ? "1" : "0");
+                hsetup->add_history_value(FCE::contactSlotName(s), "0");
             cmb->add_history_offset("eventLastStep", historyOffset_);
         }
     }
@@ -79,7 +79,9 @@ namespace ContactModels
         events_ = static_cast<FixCollisionEvents *>(modify->find_fix_style("collision/events", 0));
         if (!events_)
             error->all(FLERR, "surface model events needs a fix collision/events (defined before the first run)");
-        if (!isWall_) events_->registerPairHistory(historyOffset_);
+        // walls keep their contact state per particle: only pairs need the longer range
+        if (isWall_) return;
+        events_->registerPairHistory(historyOffset_);
         neighbor->register_contact_dist_extra(maxSeparationSpeed_ * update->dt);
     }
 
@@ -109,10 +111,10 @@ namespace ContactModels
         if (isWall_)
         {
             const int wall = events_->wallIndex(sidata.fix_mesh);
-            if (wall >= 0) events_->wallContactPeak(wall, sidata.i, sidata.Fn);
+            if (wall >= 0) FixCollisionEvents::contactPeak(sidata.Fn, events_->wallState(wall, sidata.i));
         }
         else if (sidata.contact_history)
-            events_->pairContactPeak(sidata.Fn, &sidata.contact_history[historyOffset_]);
+            FixCollisionEvents::contactPeak(sidata.Fn, &sidata.contact_history[historyOffset_]);
     }
 
     inline void surfacesClose(SurfacesCloseData & scdata, ForceData & i_forces, ForceData & j_forces)
