@@ -1,0 +1,208 @@
+"""Benchmark: DEM throughput with the project's contact models, one and two ranks.
+
+A bed of 5000 aggregate spheres (SPEC section 3 sizes and mass fractions, dt 1e-5 s) is
+poured into a steel tray and settled, then timed over a few short runs
+(liggghts_inputs/verification/in.benchmarkBed). Contact models compared:
+
+- hertzMindlin: stock `hertz / history / epsd2`, no events (the plain Hertz-Mindlin run);
+- hertzMindlinEvents: the same with `surface events` and fix collision/events;
+- bondModelUnbonded: `history/bonded / bond / epsd2 / events` with the bonding region
+  away from the bed (the cost of the model where nothing bonds: the contact distance
+  grows by the contact-sphere gap plus the elongation at break);
+- bondModelBonded: the same with every contact of the bed bonded (the deposit).
+
+Throughput is particle-steps per second of each timed run, best of the repeats, in two
+clocks: wall-clock from LIGGGHTS's own "Loop time", and CPU time (the busiest rank's
+user + system time over the run, sampled from /proc when LIGGGHTS logs the run's end).
+On a shared machine the CPU-time figure is what an idle machine would give for one rank;
+at two ranks it includes the time a rank spins in MPI waiting for the other, so it is a
+lower bound there. The load average is written too.
+
+Usage: python scripts/benchmark_dem.py [--out docs/benchmarks/dem_throughput.json]
+       [--particles 5000] [--settle-steps 30000] [--timed-steps 1000] [--repeats 3]
+Run it through `source scripts/env.sh` (the project's LIGGGHTS on the PATH).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path[:0] = [str(ROOT / "tests")]
+
+from test_liggghts_drop import write_tray  # noqa: E402
+
+INPUT = ROOT / "liggghts_inputs" / "verification" / "in.benchmarkBed"
+STOCK = "model hertz tangential history rolling_friction epsd2"
+EVENTS = STOCK + " surface events"
+BONDED = "model hertz tangential history/bonded cohesion bond rolling_friction epsd2 surface events"
+CONFIGS = {  # name: (pair model, wall model, events fix, bonded timed run)
+    "hertzMindlin": (STOCK, STOCK, 0, 0),
+    "hertzMindlinEvents": (EVENTS, EVENTS, 1, 0),
+    "bondModelUnbonded": (BONDED, EVENTS, 1, 0),
+    "bondModelBonded": (BONDED, EVENTS, 1, 1),
+}
+LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+TICK = os.sysconf("SC_CLK_TCK")
+
+
+def liggghts_cpu_seconds(root_pid: int) -> dict[int, float]:
+    """User + system CPU seconds of every `liggghts` process under root_pid (the process
+    itself, or the ranks mpirun started), by process id."""
+    children, stats = {}, {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            text = Path(f"/proc/{entry}/stat").read_text()
+        except OSError:
+            continue
+        name = text[text.index("(") + 1 : text.rindex(")")]
+        fields = text[text.rindex(")") + 2 :].split()
+        children.setdefault(int(fields[1]), []).append(int(entry))
+        stats[int(entry)] = (name, (int(fields[11]) + int(fields[12])) / TICK)
+    seconds, todo = {}, [root_pid]
+    while todo:
+        pid = todo.pop()
+        if stats.get(pid, ("", 0))[0] == "liggghts":
+            seconds[pid] = stats[pid][1]
+        todo += children.get(pid, [])
+    return seconds
+
+
+def run_sampled(cmd: list[str], cwd: Path, runs: int) -> tuple[int, list[dict[int, float]]]:
+    """Run LIGGGHTS; when the input marks the end of run k (file run<k>.done, k = 0 for
+    the settling), sample its ranks' CPU times: samples[k] is taken at the end of run k."""
+    samples: list[dict[int, float]] = []
+    with open(cwd / "screen.txt", "w") as screen:
+        proc = subprocess.Popen(cmd, cwd=cwd, stdout=screen, stderr=subprocess.STDOUT)
+        while proc.poll() is None and len(samples) < runs:
+            if (cwd / f"run{len(samples)}.done").exists():
+                samples.append(liggghts_cpu_seconds(proc.pid))
+            else:
+                time.sleep(0.02)
+        proc.wait()
+    return proc.returncode, samples
+
+
+def measure(work: Path, name: str, nprocs: int, args: argparse.Namespace) -> dict:
+    """Run one configuration; return its settling and timed-run figures."""
+    pair, wall, events, bonded = CONFIGS[name]
+    run_dir = work / f"{name}_np{nprocs}"
+    run_dir.mkdir()
+    tray = run_dir / "tray.stl"
+    write_tray(tray, half=0.1, height=0.3)
+    variables = {
+        "trayFile": tray,
+        "nParticles": args.particles,
+        "procsX": nprocs,
+        "settleSteps": args.settle_steps,
+        "timedSteps": args.timed_steps,
+        "repeats": args.repeats,
+        "bondedRun": bonded,
+        "pairModel": pair,
+        "wallModel": wall,
+        "eventsFix": events,
+    }
+    cmd = ["liggghts", "-in", str(INPUT), "-log", "log.liggghts"]
+    if nprocs > 1:
+        cmd = ["mpirun", "-np", str(nprocs), *cmd]
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    load_before = os.getloadavg()[0]
+    returncode, samples = run_sampled(cmd, run_dir, args.repeats + 1)
+    log = (run_dir / "log.liggghts").read_text(errors="replace")
+    if returncode != 0:
+        raise RuntimeError(f"{name} np {nprocs} failed:\n{log[-3000:]}")
+    loops = [(float(t), int(p), int(s), int(a)) for t, p, s, a in LOOP.findall(log)]
+    settle, timed = loops[0], loops[1:]
+    rates = [atoms * steps / seconds for seconds, _, steps, atoms in timed]
+    # CPU time of timed run k: between the samples at the ends of runs k-1 and k, busiest rank
+    cpu_rates = []
+    for k, (_, _, steps, atoms) in enumerate(timed, start=1):
+        before, after = samples[k - 1], samples[k]
+        busiest = max(after[pid] - before[pid] for pid in after if pid in before)
+        cpu_rates.append(atoms * steps / busiest if busiest > 0 else float("nan"))
+    neighbours = [int(n) for n in re.findall(r"Total # of neighbors = (\d+)", log)]
+    return {
+        "config": name,
+        "np": nprocs,
+        "particles": timed[-1][3],
+        "timedSteps": args.timed_steps,
+        "particleStepsPerSecond": max(rates),
+        "particleStepsPerSecondAll": rates,
+        "particleStepsPerCpuSecond": max(cpu_rates) if cpu_rates else float("nan"),
+        "particleStepsPerCpuSecondAll": cpu_rates,
+        "settleSeconds": settle[0],
+        "neighbours": neighbours[-1],
+        "loadAverageBefore": load_before,
+        "loadAverageAfter": os.getloadavg()[0],
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    default_out = ROOT / "docs" / "benchmarks" / "dem_throughput.json"
+    parser.add_argument("--out", type=Path, default=default_out)
+    parser.add_argument("--particles", type=int, default=5000)
+    parser.add_argument("--settle-steps", type=int, default=30000)
+    parser.add_argument("--timed-steps", type=int, default=1000)
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--np", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=list(CONFIGS))
+    args = parser.parse_args()
+
+    results = []
+    with tempfile.TemporaryDirectory(prefix="benchmark_dem_") as tmp:
+        for name in args.configs:
+            for nprocs in args.np:
+                result = measure(Path(tmp), name, nprocs, args)
+                results.append(result)
+                print(
+                    f"{name:20s} np {nprocs}: {result['particleStepsPerSecond'] / 1e6:6.2f} M "
+                    f"particle-steps/s wall, {result['particleStepsPerCpuSecond'] / 1e6:6.2f} M "
+                    f"per CPU second, {result['neighbours']} neighbours "
+                    f"(load {result['loadAverageBefore']:.1f})",
+                    flush=True,
+                )
+    for key in ("particleStepsPerSecond", "particleStepsPerCpuSecond"):
+        base = {r["np"]: r[key] for r in results if r["config"] == "hertzMindlin"}
+        for r in results:
+            if r["np"] in base:
+                r[key + "RelativeToHertzMindlin"] = r[key] / base[r["np"]]
+    header = (
+        f"{'config':20s} {'np':>3s} {'M/s wall':>9s} {'M/s CPU':>8s} {'vs HM (wall, CPU)':>18s}"
+    )
+    print("\n" + header)
+    for r in results:
+        wall = r.get("particleStepsPerSecondRelativeToHertzMindlin", float("nan"))
+        cpu = r.get("particleStepsPerCpuSecondRelativeToHertzMindlin", float("nan"))
+        print(
+            f"{r['config']:20s} {r['np']:3d} {r['particleStepsPerSecond'] / 1e6:9.2f} "
+            f"{r['particleStepsPerCpuSecond'] / 1e6:8.2f} {wall:9.2f} {cpu:8.2f}"
+        )
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    report = {
+        "benchmark": "DEM throughput, settled bed, dt 1e-5 s",
+        "input": str(INPUT.relative_to(ROOT)),
+        "host": platform.node(),
+        "cpus": os.cpu_count(),
+        "results": results,
+    }
+    part = args.out.with_name(args.out.name + ".part")
+    part.write_text(json.dumps(report, indent=2) + "\n")
+    part.rename(args.out)
+    print(f"written {args.out}")
+
+
+if __name__ == "__main__":
+    main()
