@@ -180,6 +180,8 @@ def check_parameters(case_dir: str | Path) -> list[str]:
         params.scalar("cfd/steady/iterations", ge=1)
         for key in ("residualP", "residualU", "residualTurbulence"):
             params.scalar(f"cfd/steady/{key}", gt=0, lt=1)
+        for key in ("relaxationU", "relaxationTurbulence"):
+            params.scalar(f"cfd/steady/{key}", gt=0, le=1)
     else:
         end = params.scalar("cfd/transient/endTime", gt=0)
         dt = params.scalar("cfd/transient/deltaT", gt=0, le=end)
@@ -256,7 +258,7 @@ class FoamFields:
         The internal mesh with cell data and cell-to-point interpolated point data.
     time_name : str
     wedge : bool
-        The mesh is an axisymmetric wedge (patches of type wedge).
+        The mesh is an axisymmetric wedge: all points at y >= 0, within 45 deg about x.
     wedge_fraction : float
         The fraction of the full circle the mesh covers (1 unless ``wedge``).
     inlet_area : float

@@ -82,7 +82,9 @@ def set_parameters(case: Path, entries: dict[str, object]) -> None:
             node[last] = value
 
 
-def run_level(case_name: str, level: str, out: Path, iterations: int | None) -> dict:
+def run_level(
+    case_name: str, level: str, out: Path, iterations: int | None, extra: dict[str, object]
+) -> dict:
     """Run one level through Allrun (stdout kept in ``benchmark.out``); return its record."""
     case = out / f"{case_name}-{level}"
     if case.exists():
@@ -95,7 +97,7 @@ def run_level(case_name: str, level: str, out: Path, iterations: int | None) -> 
     entries: dict[str, object] = {"mesh/level": level}
     if iterations is not None:
         entries["cfd/steady/iterations"] = iterations
-    set_parameters(case, entries)
+    set_parameters(case, {**entries, **extra})
     start = time.perf_counter()
     proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
     total = time.perf_counter() - start
@@ -203,7 +205,8 @@ def table(case_name: str, levels: list[dict], extrapolated: dict, used: list[str
     keys = list(finest["values"])
     scale_key = "exitCentreVelocity"
     u_ref = finest["values"][scale_key]
-    head = ["level", "cells", "iterations", "solver CPU time [s]", "solver wall time [s]"]
+    head = ["level", "size factor", "cells", "iterations", "solver CPU time [s]"]
+    head += ["solver wall time [s]"]
     head += ["total wall time [s]"]
     head += keys
     if case_name == "nozzleAir":
@@ -218,7 +221,7 @@ def table(case_name: str, levels: list[dict], extrapolated: dict, used: list[str
     stations = [k for k in keys if k.startswith("U(x=")]
     for rec in sorted(levels, key=lambda r: -r["factor"]):
         solver = sum(t for s, t in rec["wallTimeSteps"].items() if s.endswith("Foam"))
-        row = [rec["level"], str(rec["cells"]), str(rec["iterations"])]
+        row = [rec["level"], f"{rec['factor']:.4g}", str(rec["cells"]), str(rec["iterations"])]
         row += [f"{rec['solverCpuTime']:.0f}", str(solver), f"{rec['wallTimeTotal']:.0f}"]
         row += [f"{rec['values'][k]:.4g}" for k in keys]
 
@@ -257,6 +260,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--levels", nargs="+", choices=LEVEL_ORDER, default=list(LEVEL_ORDER[:3]))
     parser.add_argument("--out", type=Path, default=Path("/tmp/air-benchmark"))
     parser.add_argument("--iterations", type=int, help="override cfd/steady/iterations")
+    parser.add_argument(
+        "--set",
+        nargs="+",
+        default=[],
+        metavar="KEY=VALUE",
+        help="caseParameters entries for every level run, e.g. cfd/steady/relaxationU=0.5",
+    )
     parser.add_argument("--reuse", action="store_true", help="reuse finished level runs in OUT")
     parser.add_argument(
         "--adopt",
@@ -268,6 +278,13 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--doc", type=Path, help="Markdown file to write the table into")
     args = parser.parse_args(argv)
+    extra = {}
+    for item in args.set:
+        key, _, value = item.partition("=")
+        try:
+            extra[key] = float(value)
+        except ValueError:
+            extra[key] = value
     args.out.mkdir(parents=True, exist_ok=True)
     record_file = args.out / f"{args.case}.json"
     done = json.loads(record_file.read_text())["levels"] if record_file.is_file() else []
@@ -280,7 +297,8 @@ def main(argv: list[str] | None = None) -> int:
         if any(r["level"] == level for r in levels):
             continue
         print(f"==> {args.case} {level}", flush=True)
-        rec = run_level(args.case, level, args.out, args.iterations)
+        rec = run_level(args.case, level, args.out, args.iterations, extra)
+        rec["set"] = args.set
         rec["values"] = level_values(args.case, rec)
         print(f"<== {level}: {rec['cells']} cells, {rec['wallTimeTotal']:.0f} s", flush=True)
         levels.append(rec)
