@@ -92,6 +92,12 @@ def find_snapshots(post_dir: Path) -> tuple[list[Path], list[Path]]:
     return complete, incomplete
 
 
+def _declares_no_points(path: Path) -> bool:
+    """True when the file holds a ``POINTS 0 <type>`` line (ASCII or binary legacy VTK)."""
+    with path.open("rb") as f:
+        return any(line.startswith(b"POINTS 0 ") for line in f)
+
+
 def read_snapshot(path: Path) -> ParticleSnapshot:
     """Read one particle snapshot and check that it is complete.
 
@@ -127,9 +133,13 @@ def read_snapshot(path: Path) -> ParticleSnapshot:
     reader.ReadAllFieldsOn()
     with pv.VtkErrorCatcher(send_to_logging=False) as caught:
         reader.Update()
-    if caught.events:
-        alert = " ".join(caught.events[0].alert.split())
-        raise CorruptInputError(path, f"VTK could not read it ({alert})")
+    alerts = [" ".join(event.alert.split()) for event in caught.events]
+    # VTK warns on every empty point set, also one it wrote itself; a file that
+    # declares no points (the first output steps of a run) is complete.
+    if alerts == ["No points read!"] and _declares_no_points(path):
+        alerts = []
+    if alerts:
+        raise CorruptInputError(path, f"VTK could not read it ({alerts[0]})")
     if reader.GetFileType() == _VTK_ASCII and not _ends_with_newline(path):
         raise CorruptInputError(path, "truncated (ASCII file does not end with a line end)")
     mesh = pv.wrap(reader.GetOutput())

@@ -269,3 +269,16 @@ def test_bad_headers_are_refused_naming_the_file(tmp_path, content, message) -> 
     with pytest.raises(CorruptInputError, match=message) as error:
         read_events([path], progress=False)
     assert str(path) in str(error.value)
+
+
+@pytest.mark.parametrize("binary", [True, False])
+def test_snapshot_without_particles_is_read(tmp_path, binary) -> None:
+    # The first output steps of a run: VTK warns "No points read!" on POINTS 0.
+    path = write_snapshot(tmp_path, 0, 0.0, np.zeros((0, 3)), np.zeros((0, 3)), [], binary=binary)
+    snap = read_snapshot(path)
+    assert snap.position.shape == (0, 3) and snap.step == 0
+    # Cut before its POINTS line it is truncated, not empty.
+    data = path.read_bytes()
+    path.write_bytes(data[: data.index(b"POINTS")])
+    with pytest.raises(CorruptInputError, match=path.name):
+        read_snapshot(path)

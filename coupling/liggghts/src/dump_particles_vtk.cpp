@@ -113,28 +113,33 @@ void DumpParticlesVTK::writeFile(const std::string &name, int n, const double *v
         const double *p = &values[order[k] * SIZE_ONE];
         fprintf(f, "%.9g %.9g %.9g\n", p[X], p[X + 1], p[X + 2]);
     }
-    fprintf(f, "VERTICES %d %d\n", n, 2 * n);
-    for (int k = 0; k < n; k++) fprintf(f, "1 %d\n", k);
+    // an empty snapshot ends after POINTS 0, as VTK's own writer does (its reader
+    // refuses "VERTICES 0 0")
+    if (n > 0)
+    {
+        fprintf(f, "VERTICES %d %d\n", n, 2 * n);
+        for (int k = 0; k < n; k++) fprintf(f, "1 %d\n", k);
 
-    fprintf(f, "POINT_DATA %d\n", n);
-    const char *const intArrays[3] = {"id", "type", "nBonds"};
-    const int intColumns[3] = {ID, TYPE, NBONDS};
-    for (int a = 0; a < 3; a++)
-    {
-        fprintf(f, "SCALARS %s int 1\nLOOKUP_TABLE default\n", intArrays[a]);
-        for (int k = 0; k < n; k++) fprintf(f, "%d\n", int(values[order[k] * SIZE_ONE + intColumns[a]]));
-    }
-    fprintf(f, "SCALARS diameter float 1\nLOOKUP_TABLE default\n");
-    for (int k = 0; k < n; k++) fprintf(f, "%.9g\n", values[order[k] * SIZE_ONE + DIAMETER]);
-    const char *const vectorArrays[2] = {"velocity", "angularVelocity"};
-    const int vectorColumns[2] = {V, OMEGA};
-    for (int a = 0; a < 2; a++)
-    {
-        fprintf(f, "VECTORS %s float\n", vectorArrays[a]);
-        for (int k = 0; k < n; k++)
+        fprintf(f, "POINT_DATA %d\n", n);
+        const char *const intArrays[3] = {"id", "type", "nBonds"};
+        const int intColumns[3] = {ID, TYPE, NBONDS};
+        for (int a = 0; a < 3; a++)
         {
-            const double *p = &values[order[k] * SIZE_ONE + vectorColumns[a]];
-            fprintf(f, "%.9g %.9g %.9g\n", p[0], p[1], p[2]);
+            fprintf(f, "SCALARS %s int 1\nLOOKUP_TABLE default\n", intArrays[a]);
+            for (int k = 0; k < n; k++) fprintf(f, "%d\n", int(values[order[k] * SIZE_ONE + intColumns[a]]));
+        }
+        fprintf(f, "SCALARS diameter float 1\nLOOKUP_TABLE default\n");
+        for (int k = 0; k < n; k++) fprintf(f, "%.9g\n", values[order[k] * SIZE_ONE + DIAMETER]);
+        const char *const vectorArrays[2] = {"velocity", "angularVelocity"};
+        const int vectorColumns[2] = {V, OMEGA};
+        for (int a = 0; a < 2; a++)
+        {
+            fprintf(f, "VECTORS %s float\n", vectorArrays[a]);
+            for (int k = 0; k < n; k++)
+            {
+                const double *p = &values[order[k] * SIZE_ONE + vectorColumns[a]];
+                fprintf(f, "%.9g %.9g %.9g\n", p[0], p[1], p[2]);
+            }
         }
     }
     const bool ok = ferror(f) == 0;
