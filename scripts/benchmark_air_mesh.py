@@ -40,7 +40,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from casesetup import load_parameters  # noqa: E402
+from casesetup import load_parameters, set_parameters  # noqa: E402
 
 from postprocessing.air import air_metrics  # noqa: E402
 from postprocessing.jet_verification import jet_verification  # noqa: E402
@@ -67,19 +67,6 @@ def source_state() -> dict[str, str]:
         if dirty
         else "no",
     }
-
-
-def set_parameters(case: Path, entries: dict[str, object]) -> None:
-    """Set ``section/key`` entries of a case's caseParameters."""
-    from foamlib import FoamFile
-
-    with FoamFile(case / "caseParameters") as params:
-        for key, value in entries.items():
-            *path, last = key.split("/")
-            node = params
-            for part in path:
-                node = node[part]
-            node[last] = value
 
 
 def run_level(

@@ -8,6 +8,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from casesetup import set_parameters as set_parameters  # the tests' import point
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = ROOT / "cases"
@@ -46,19 +47,6 @@ def copy_case(source: Path, dest_parent: Path, name: str | None = None) -> Path:
         ignore=shutil.ignore_patterns("processor*", "postProcessing", "log.*", "[1-9]*", "0.*"),
     )
     return dest
-
-
-def set_parameters(case: Path, values: dict[str, object]) -> None:
-    """Edit entries ``"section/key"`` of a case copy's caseParameters in place."""
-    from foamlib import FoamFile
-
-    with FoamFile(case / "caseParameters") as f:
-        for name, value in values.items():
-            *sections, key = name.split("/")
-            node = f
-            for section in sections:
-                node = node[section]
-            node[key] = value
 
 
 @pytest.fixture

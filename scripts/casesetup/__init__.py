@@ -6,6 +6,6 @@ this package validates it and writes the LIGGGHTS variable file and the mesh fro
 """
 
 from casesetup.errors import ParameterError
-from casesetup.parameters import CaseParameters, load_parameters
+from casesetup.parameters import CaseParameters, load_parameters, set_parameters
 
-__all__ = ["CaseParameters", "ParameterError", "load_parameters"]
+__all__ = ["CaseParameters", "ParameterError", "load_parameters", "set_parameters"]

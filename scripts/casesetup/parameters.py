@@ -120,3 +120,20 @@ def load_parameters(path: str | Path) -> CaseParameters:
         raise ParameterError(f"{path}: cannot parse parameter file: {exc}") from exc
     entries.pop("FoamFile", None)
     return CaseParameters(entries=entries, source=path)
+
+
+def set_parameters(case: str | Path, entries: Mapping[str, object]) -> None:
+    """Set ``section/key`` entries of a case's ``caseParameters`` in place (studies, tests).
+
+    Each name is a path of dictionary keys below the file's top level, e.g.
+    ``"mesh/level"``; the sections must exist.
+    """
+    from foamlib import FoamFile
+
+    with FoamFile(Path(case) / PARAMETER_FILE) as params:
+        for name, value in entries.items():
+            *sections, key = name.split("/")
+            node = params
+            for section in sections:
+                node = node[section]
+            node[key] = value

@@ -715,32 +715,24 @@ void FixCollisionEvents::bondFormed(int i, int j, int wall, const double *point)
     else if (wall == SPRAYED_WALL)
         arrive(i);
 
-    const int *tag = atom->tag;
-    const int I = (j >= 0 && tag[j] < tag[i]) ? j : i;
-    Record rec;
-    rec.kind = BOND_FORMED;
-    rec.flags = 0;
-    rec.idI = tag[I];
-    rec.idJ = j < 0 ? -1 : tag[I == i ? j : i];
-    rec.time = now();
-    for (int k = 0; k < 3; k++)
-    {
-        rec.x[k] = point[k];
-        rec.v[k] = atom->v[I][k];
-    }
-    rec.diameterI = 2.0 * atom->radius[I];
-    rec.value1 = rec.value2 = rec.value3 = 0.0;
-    append(rec);
+    appendBondRecord(BOND_FORMED, i, j, point, 0.0, 0.0, 0.0);
 }
 
 void FixCollisionEvents::bondBroken(int i, int j, const double *point, double sigma, double tau,
                                     double age)
 {
     if (j >= 0 && !recordsPair(i, j)) return;
+    appendBondRecord(BOND_BROKEN, i, j, point, sigma, tau, age);
+}
+
+// a bond record is oriented as a pair record: I is the smaller id (j = -1: a wall)
+void FixCollisionEvents::appendBondRecord(int kind, int i, int j, const double *point, double value1,
+                                          double value2, double value3)
+{
     const int *tag = atom->tag;
     const int I = (j >= 0 && tag[j] < tag[i]) ? j : i;
     Record rec;
-    rec.kind = BOND_BROKEN;
+    rec.kind = kind;
     rec.flags = 0;
     rec.idI = tag[I];
     rec.idJ = j < 0 ? -1 : tag[I == i ? j : i];
@@ -751,8 +743,8 @@ void FixCollisionEvents::bondBroken(int i, int j, const double *point, double si
         rec.v[k] = atom->v[I][k];
     }
     rec.diameterI = 2.0 * atom->radius[I];
-    rec.value1 = sigma;
-    rec.value2 = tau;
-    rec.value3 = age;
+    rec.value1 = value1;
+    rec.value2 = value2;
+    rec.value3 = value3;
     append(rec);
 }

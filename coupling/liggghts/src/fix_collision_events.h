@@ -151,6 +151,8 @@ class FixCollisionEvents : public Fix {
                      Record &rec) const;
   void pairRecord(int i, int j, const double *hist, int flags, Record &rec) const;
   void particleEvent(int kind, int i, double value1 = 0.0);
+  void appendBondRecord(int kind, int i, int j, const double *point, double value1, double value2,
+                        double value3);
   void closeEndedPairsInPartners(double before, bool leaving);
   void closeEndedPairsInList(double before);
   void closeEndedWallContacts(double before, bool leaving);
