@@ -2,8 +2,8 @@
 
 - `test_report_of_a_real_air_run`: cases/nozzleAir (air only) through its Allrun, then
   the report: the air section for real, every particle section skipped with its reason.
-- `coupled_run_report`: the same on the smallest coupled case (cases/shotcrete, quick),
-  every section; for the lead to enable (rename to ``test_...``) once that case runs.
+- the report on the smallest coupled run is in tests/test_coupling_shotcrete.py, which
+  runs that case once for all its checks.
 """
 
 from __future__ import annotations
@@ -42,15 +42,3 @@ def test_report_of_a_real_air_run(case_copy) -> None:
     assert set(metrics["skipped"]) == {"particles", "collisions", "rebound", "deposit"}
     air = metrics["air"]
     assert air["max_mach"] > 0 and air["exit_centre_velocity"] > 0
-
-
-def coupled_run_report(case_copy) -> None:
-    """For the lead: the report on the smallest coupled case (rename to test_... to enable).
-
-    Expects cases/shotcrete at its quick level to run through its Allrun and to write
-    snapshots and event files.
-    """
-    case = case_copy("shotcrete")
-    metrics = report_of_real_run(case, ["air", "particles", "collisions", "rebound", "deposit"])
-    assert metrics["run"]["solvers"]["LIGGGHTS"].startswith("LIGGGHTS-PUBLIC 3.8.0")
-    assert metrics["rebound"]["source"] == "events"
