@@ -5,7 +5,7 @@
 
 SHELL := /bin/bash
 ENV := source scripts/env.sh
-CASE ?= cases/freeFall
+CASE ?= cases/shotcrete
 PYTEST_ARGS ?=
 
 .PHONY: deps build test run report lint clean-cache

@@ -1,0 +1,85 @@
+"""Benchmark from finished runs: cost of each part of a coupling step against particle count.
+
+Reads the per-step log of coupled runs (``postProcessing/cfdDemCoupling/0/coupling.dat``,
+whose timing columns are cumulative wall-clock seconds of the run) and splits the steps
+into bins of the number of particles in the domain. Per bin and per run it gives the
+mean wall time per coupling step of the CFD (PIMPLE), the DEM (LIGGGHTS), particle
+location (routing to the ranks and cell search), the void fraction (deposit and
+smoothing) and the drag (evaluation, deposit and smoothing of the source); the exchange
+is locate + void fraction + drag. Runs at np 1 and np 2 of the same case compare the
+ranks; the bins compare particle counts within one run (these machines are noisy:
+compare ratios, not absolute times).
+
+Usage: python scripts/exchange_cost.py RUN [RUN ...] [--bins 6] [--out FILE.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+PARTS = ("tCFD", "tDEM", "tLocate", "tVoidFraction", "tDrag")
+
+
+def read_log(run: Path) -> dict[str, np.ndarray]:
+    """Columns of a run's coupling.dat by name (the header line names them)."""
+    path = run / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat"
+    names = path.open().readline().lstrip("#").split()
+    data = np.loadtxt(path, ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(names)}
+
+
+def step_costs(run: Path, edges: np.ndarray) -> list[dict]:
+    """Mean wall time per step of each part, per particle-count bin [s]."""
+    log = read_log(run)
+    per_step = {part: np.diff(log[part], prepend=0.0) for part in PARTS}
+    particles = log["nParticles"]
+    rows = []
+    for low, high in itertools.pairwise(edges):
+        sel = (particles >= low) & (particles < high)
+        if not sel.any():
+            continue
+        row = {"particlesFrom": int(low), "particlesTo": int(high), "steps": int(sel.sum())}
+        row["meanParticles"] = float(particles[sel].mean())
+        row.update({part: float(per_step[part][sel].mean()) for part in PARTS})
+        row["exchange"] = row["tLocate"] + row["tVoidFraction"] + row["tDrag"]
+        rows.append(row)
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("runs", nargs="+", type=Path)
+    parser.add_argument("--bins", type=int, default=6)
+    parser.add_argument("--out", type=Path)
+    args = parser.parse_args(argv)
+
+    top = max(read_log(run)["nParticles"].max() for run in args.runs)
+    edges = np.linspace(0, top + 1, args.bins + 1).round()
+    result = {"runs": {}}
+    print("run | particles | steps | CFD | DEM | locate | voidFraction | drag | exchange [ms/step]")
+    for run in args.runs:
+        ranks = max(1, len(list(run.glob("processor[0-9]*"))))  # a killed run has no summary
+        rows = step_costs(run, edges)
+        result["runs"][str(run)] = {"nRanks": ranks, "bins": rows}
+        for r in rows:
+            ms = [1e3 * r[p] for p in (*PARTS, "exchange")]
+            print(
+                f"{run.name} np{ranks} | {r['meanParticles']:.0f} | {r['steps']} | "
+                + " | ".join(f"{v:.1f}" for v in ms)
+            )
+    if args.out:
+        part = args.out.with_suffix(args.out.suffix + ".part")
+        part.write_text(json.dumps(result, indent=2) + "\n")
+        part.replace(args.out)
+        print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
