@@ -393,6 +393,17 @@ class PatchFlow:
     outflow: float
 
 
+def _face_values(value: object) -> np.ndarray:
+    """A patch field's face values as an array.
+
+    A patch with no faces on a processor, written in binary, reads back from foamlib
+    as ``("nonuniform", 0)``: it has no values.
+    """
+    if isinstance(value, tuple) and value == ("nonuniform", 0):
+        return np.zeros(0)
+    return np.atleast_1d(np.asarray(value, dtype=float))
+
+
 def patch_flows(case_dir: str | Path, time_name: str, density: float) -> list[PatchFlow]:
     """Per-patch mass flows of a written time, from ``phi`` (reconstructed or per processor).
 
@@ -413,7 +424,7 @@ def patch_flows(case_dir: str | Path, time_name: str, density: float) -> list[Pa
         for patch, entries in FoamFieldFile(path).boundary_field.items():
             if entries.get("type") in _CONSTRAINT_PATCHES or "value" not in entries:
                 continue
-            phi = np.atleast_1d(np.asarray(entries["value"], dtype=float))
+            phi = _face_values(entries["value"])
             flow = sums.setdefault(str(patch), [0.0, 0.0])
             flow[0] += -density * float(phi[phi < 0].sum())
             flow[1] += density * float(phi[phi > 0].sum())

@@ -15,7 +15,7 @@ the first packets of aggregate enter the nozzle and are accelerated by the air. 
 - np 2 agrees with serial: the same mass inserted (insertion does not depend on the
   decomposition), and the drag on the particles within 10 % (a 5 ms run of a chaotic
   granular flow: contact order differs between decompositions);
-- the post-processing report runs on the serial run and produces every section the run
+- the post-processing report runs on the serial and the np 2 run and produces every section the run
   supports, and its HTML references only files that exist.
 """
 
@@ -117,8 +117,10 @@ def test_parallel_agrees_with_serial(runs) -> None:
     assert drag_b == pytest.approx(drag_a, rel=0.10)
 
 
-def test_report_of_the_coupled_run(runs) -> None:
-    case = runs["serial"]
+@pytest.mark.parametrize("mode", ["serial", "parallel"])
+def test_report_of_the_coupled_run(runs, mode: str) -> None:
+    # the parallel run is read per processor (patches without faces on a rank included)
+    case = runs[mode]
     proc = run_cli("report", str(case))
     assert proc.returncode == 0, proc.stderr
     report = case / "report"
