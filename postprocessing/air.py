@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from casesetup import CaseParameters, ParameterError, load_parameters
 
+from mesh import NozzleGeometry, nozzle_geometry
 from postprocessing.errors import CorruptInputError, MissingInputError, RunDirectoryError
 
 if TYPE_CHECKING:
@@ -71,12 +72,9 @@ class AirScene:
     ----------
     scene : str
         ``scene/type``: full (nozzle, jet, sprayed wall) or freeJet (no wall).
-    nozzle_inlet_x : float
-        x of the nozzle inlet plane, -(L1 + L2 + L3) [m].
-    mixing_diameter, outlet_diameter : float
-        D1 and D3 [m].
-    mixing_length, contraction_length : float
-        L1 and L2 [m].
+    nozzle : NozzleGeometry
+        The nozzle's inner profile, read and checked as the mesh reads it
+        (``mesh.nozzle_geometry``; no wall thickness: only the inside is sampled).
     domain_end : float
         x where the domain ends downstream: the sprayed wall L_w (full) or
         ``geometry/freeJetLength`` (freeJet) [m].
@@ -87,11 +85,7 @@ class AirScene:
     """
 
     scene: str
-    nozzle_inlet_x: float
-    mixing_diameter: float
-    outlet_diameter: float
-    mixing_length: float
-    contraction_length: float
+    nozzle: NozzleGeometry
     domain_end: float
     lateral_extent: float
     density: float
@@ -102,28 +96,11 @@ class AirScene:
         """Whether the domain ends at the sprayed wall."""
         return self.scene == "full"
 
-    def nozzle_radius(self, x: np.ndarray) -> np.ndarray:
-        """Radius of the nozzle passage at ``x`` (x <= 0): mixing, cone, acceleration."""
-        x = np.asarray(x, dtype=float)
-        r1, r3 = self.mixing_diameter / 2, self.outlet_diameter / 2
-        cone_start = self.nozzle_inlet_x + self.mixing_length
-        s = np.clip((x - cone_start) / self.contraction_length, 0.0, 1.0)
-        return r1 + (r3 - r1) * s
-
 
 def air_scene(params: CaseParameters) -> AirScene:
     """Read :class:`AirScene` from a case's parameters (each value checked > 0)."""
     scene = params.word("scene/type", ("full", "freeJet"))
-    g = {
-        key: params.scalar(f"geometry/{key}", gt=0)
-        for key in (
-            "mixingDiameter",
-            "mixingLength",
-            "contractionLength",
-            "outletDiameter",
-            "accelerationLength",
-        )
-    }
+    nozzle = nozzle_geometry(params, need_wall=False)
     if scene == "full":
         end = params.scalar("geometry/wallDistance", gt=0)
         lateral = params.scalar("geometry/domainHalfWidth", gt=0)
@@ -132,11 +109,7 @@ def air_scene(params: CaseParameters) -> AirScene:
         lateral = params.scalar("geometry/freeJetRadius", gt=0)
     return AirScene(
         scene=scene,
-        nozzle_inlet_x=-(g["mixingLength"] + g["contractionLength"] + g["accelerationLength"]),
-        mixing_diameter=g["mixingDiameter"],
-        outlet_diameter=g["outletDiameter"],
-        mixing_length=g["mixingLength"],
-        contraction_length=g["contractionLength"],
+        nozzle=nozzle,
         domain_end=end,
         lateral_extent=lateral,
         density=params.scalar("air/density", gt=0),
@@ -535,13 +508,13 @@ def _symmetry(
     if fields.wedge:
         return None, None, None
     x_end = scene.domain_end
-    xs = np.linspace(scene.nozzle_inlet_x + 0.01, x_end - 0.01, SYMMETRY_STATIONS)
+    xs = np.linspace(scene.nozzle.inlet_x + 0.01, x_end - 0.01, SYMMETRY_STATIONS)
     fractions = np.arange(1, SYMMETRY_RADII + 1) / SYMMETRY_RADII
     cap = 0.9 * scene.lateral_extent
     radius = np.where(
         xs < 0,
-        0.9 * scene.nozzle_radius(np.minimum(xs, 0)),
-        np.minimum(scene.outlet_diameter / 2 + JET_SAMPLE_SLOPE * np.maximum(xs, 0), cap),
+        0.9 * scene.nozzle.inner_radius(np.minimum(xs, 0)),
+        np.minimum(scene.nozzle.outlet_diameter / 2 + JET_SAMPLE_SLOPE * np.maximum(xs, 0), cap),
     )
     x = np.repeat(xs, SYMMETRY_RADII)
     r = (radius[:, None] * fractions[None, :]).ravel()
@@ -594,13 +567,13 @@ def air_metrics(
         kinematic = _kinematic_pressure(case_dir, time_name)
         p_scale = scene.density if kinematic else 1.0
 
-        x_axis = np.linspace(scene.nozzle_inlet_x, scene.domain_end, CENTRELINE_POINTS)
+        x_axis = np.linspace(scene.nozzle.inlet_x, scene.domain_end, CENTRELINE_POINTS)
         axis = fields.sample(np.c_[x_axis, np.zeros((x_axis.size, 2))])
         u_exit = float(_speed(fields.sample(np.array([[-EXIT_OFFSET, 0.0, 0.0]]))["U"])[0])
         if not np.isfinite(u_exit):
             raise CorruptInputError(case_dir / time_name / "U", "exit centre outside the mesh")
 
-        r_exit = np.linspace(-1, 1, PROFILE_POINTS) * scene.outlet_diameter / 2
+        r_exit = np.linspace(-1, 1, PROFILE_POINTS) * scene.nozzle.outlet_diameter / 2
         zero = np.zeros_like(r_exit)
         along_y = fields.sample(np.c_[zero - EXIT_OFFSET, r_exit, zero], ("U",))["U"]
         along_z = (
@@ -637,7 +610,7 @@ def air_metrics(
         time=time_name,
         scene=scene.scene,
         exit_centre_velocity=u_exit,
-        exit_mean_velocity=volume_in / (math.pi * scene.outlet_diameter**2 / 4),
+        exit_mean_velocity=volume_in / scene.nozzle.outlet_area,
         inlet_mean_velocity=volume_in / inlet_area,
         near_wall_distance=near_wall_distance,
         near_wall_axis_velocity=near_axis,

@@ -271,7 +271,7 @@ def jet_verification(
             "for the free-jet verification"
         )
     nu = params.scalar("air/viscosity", gt=0) / scene.density
-    d = scene.outlet_diameter
+    d = scene.nozzle.outlet_diameter
     last = math.floor(scene.domain_end / d - 10)
     start, end = fit_window
     if not 1 <= start < end <= last or end - start < 4 * STATION_SPACING:
