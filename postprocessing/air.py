@@ -31,6 +31,7 @@ import numpy as np
 from casesetup import CaseParameters, ParameterError, load_parameters
 
 from mesh import NozzleGeometry, nozzle_geometry
+from postprocessing.atomic import write_atomically
 from postprocessing.errors import CorruptInputError, MissingInputError, RunDirectoryError
 
 if TYPE_CHECKING:
@@ -644,14 +645,6 @@ def air_metrics(
 
 
 # --- output -----------------------------------------------------------------------------
-
-
-def write_atomically(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through ``path.part`` and a rename (no half files)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    partial = path.with_name(path.name + ".part")
-    partial.write_text(text)
-    partial.replace(path)
 
 
 def csv_text(columns: dict[str, list[float]]) -> str:

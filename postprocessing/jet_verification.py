@@ -36,8 +36,8 @@ from postprocessing.air import (
     air_scene,
     csv_text,
     open_fields,
-    write_atomically,
 )
+from postprocessing.atomic import write_atomically
 from postprocessing.errors import CorruptInputError, PostprocessingError, RunDirectoryError
 
 OUTPUT_DIR = "postProcessing/jetVerification"

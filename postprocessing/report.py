@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from postprocessing.atomic import write_atomically
 from postprocessing.html import write_index
 from postprocessing.reference import PAPER
 from postprocessing.rundata import ReportOptions, RunData
@@ -177,10 +178,7 @@ def _json_safe(value: Any) -> Any:
 
 
 def _write_json(path: Path, data: dict[str, Any]) -> None:
-    text = json.dumps(_json_safe(data), indent=2, allow_nan=False)
-    partial = path.with_name(path.name + ".part")
-    partial.write_text(text + "\n")
-    partial.rename(path)
+    write_atomically(path, json.dumps(_json_safe(data), indent=2, allow_nan=False) + "\n")
 
 
 def _publish(scratch: Path, final: Path) -> None:

@@ -43,6 +43,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from casesetup import load_parameters, set_parameters  # noqa: E402
 
 from postprocessing.air import air_metrics  # noqa: E402
+from postprocessing.atomic import write_atomically  # noqa: E402
 from postprocessing.jet_verification import jet_verification  # noqa: E402
 
 LEVEL_ORDER = ("quick", "coarse", "medium", "fine")
@@ -236,9 +237,7 @@ def write_doc(doc: Path, case_name: str, text: str) -> None:
         raise SystemExit(f"{doc}: markers {begin} / {end} not found")
     head, rest = content.split(begin, 1)
     _, tail = rest.split(end, 1)
-    partial = doc.with_name(doc.name + ".part")
-    partial.write_text(f"{head}{begin}\n{text}{end}{tail}")
-    partial.replace(doc)
+    write_atomically(doc, f"{head}{begin}\n{text}{end}{tail}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -289,9 +288,7 @@ def main(argv: list[str] | None = None) -> int:
         rec["values"] = level_values(args.case, rec)
         print(f"<== {level}: {rec['cells']} cells, {rec['wallTimeTotal']:.0f} s", flush=True)
         levels.append(rec)
-        partial = record_file.with_name(record_file.name + ".part")
-        partial.write_text(json.dumps({"case": args.case, "levels": levels}, indent=2))
-        partial.replace(record_file)
+        write_atomically(record_file, json.dumps({"case": args.case, "levels": levels}, indent=2))
     extrapolated, order, used = richardson(levels)
     result = {
         "case": args.case,
@@ -299,9 +296,7 @@ def main(argv: list[str] | None = None) -> int:
         "levels": levels,
         "richardson": {"levels": used, "values": extrapolated, "order": order},
     }
-    partial = record_file.with_name(record_file.name + ".part")
-    partial.write_text(json.dumps(result, indent=2, allow_nan=True))
-    partial.replace(record_file)
+    write_atomically(record_file, json.dumps(result, indent=2, allow_nan=True))
     text = table(args.case, levels, extrapolated, used)
     state = result["source"]
     text += (

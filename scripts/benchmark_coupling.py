@@ -21,9 +21,11 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(ROOT / "tests"), str(ROOT / "scripts")]
+sys.path[:0] = [str(ROOT), str(ROOT / "tests"), str(ROOT / "scripts")]
 
 from conftest import copy_case, run, set_parameters  # noqa: E402
+
+from postprocessing.atomic import write_atomically  # noqa: E402
 
 CLOUDS = [  # (box side [m], cloud side [m], solid fraction of the cloud)
     (0.16, 0.08, 0.25),
@@ -85,10 +87,7 @@ def main() -> int:
                     flush=True,
                 )
     result = {"machine": platform.node(), "processor": platform.processor(), "rows": rows}
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    tmp_out = args.out.with_suffix(".json.part")
-    tmp_out.write_text(json.dumps(result, indent=2) + "\n")
-    tmp_out.replace(args.out)
+    write_atomically(args.out, json.dumps(result, indent=2) + "\n")
     print(f"wrote {args.out}")
     return 0
 

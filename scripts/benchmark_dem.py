@@ -37,9 +37,11 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(ROOT / "tests")]
+sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 
 from test_liggghts_drop import write_tray  # noqa: E402
+
+from postprocessing.atomic import write_atomically  # noqa: E402
 
 INPUT = ROOT / "liggghts_inputs" / "verification" / "in.benchmarkBed"
 STOCK = "model hertz tangential history rolling_friction epsd2"
@@ -198,9 +200,7 @@ def main() -> None:
         "cpus": os.cpu_count(),
         "results": results,
     }
-    part = args.out.with_name(args.out.name + ".part")
-    part.write_text(json.dumps(report, indent=2) + "\n")
-    part.rename(args.out)
+    write_atomically(args.out, json.dumps(report, indent=2) + "\n")
     print(f"written {args.out}")
 
 

@@ -11,6 +11,7 @@ ranks; the bins compare particle counts within one run (these machines are noisy
 compare ratios, not absolute times).
 
 Usage: python scripts/exchange_cost.py RUN [RUN ...] [--bins 6] [--out FILE.json]
+(through `source scripts/env.sh`)
 """
 
 from __future__ import annotations
@@ -22,6 +23,8 @@ import sys
 from pathlib import Path
 
 import numpy as np
+
+from postprocessing.atomic import write_atomically
 
 PARTS = ("tCFD", "tDEM", "tLocate", "tVoidFraction", "tDrag")
 
@@ -74,9 +77,7 @@ def main(argv: list[str] | None = None) -> int:
                 + " | ".join(f"{v:.1f}" for v in ms)
             )
     if args.out:
-        part = args.out.with_suffix(args.out.suffix + ".part")
-        part.write_text(json.dumps(result, indent=2) + "\n")
-        part.replace(args.out)
+        write_atomically(args.out, json.dumps(result, indent=2) + "\n")
         print(f"wrote {args.out}")
     return 0
 
