@@ -70,12 +70,15 @@ die() {
     exit 1
 }
 
-# Keep only the newest N entries of a cache directory (old keys pile up otherwise).
+# Keep the newest N entries of a cache directory (old keys pile up otherwise), and any
+# entry made in the last two days: several checkouts (git worktrees) may share one cache,
+# each needing its own key, and must not delete each other's builds.
 prune_cache_dir() {
     local dir="$1" keep="$2"
     [ -d "$dir" ] || return 0
     # shellcheck disable=SC2012
     ls -1t "$dir" | tail -n +"$((keep + 1))" | while read -r old; do
+        [ -n "$(find "${dir:?}/$old" -maxdepth 0 -mmin +2880)" ] || continue
         rm -rf "${dir:?}/$old"
     done
 }
