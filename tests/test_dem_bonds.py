@@ -38,6 +38,8 @@ BOND = {
     "shearStrength": 5.0e5,
     "radiusMultiplier": 1.0,
     "contactRadiusOffset": 0.0015,
+    # undamped springs: the closed forms below are those of the springs alone
+    "dampingRatio": 0.0,
 }
 DIAMETER = 0.008
 GAP = 0.001
@@ -319,3 +321,116 @@ def test_coulomb_limit_holds_for_spring_plus_damping(tmp_path: Path) -> None:
     fn_stock, ft_stock = grazing_impact(tmp_path / "stock", "history")
     assert np.any(ft_stock > 1.0 * np.maximum(fn_stock, 0.0) * 1.01)
     assert ft_stock.sum() / fn_stock.sum() > 1.2 > ft.sum() / fn.sum()
+
+
+def rotate(tmp_path: Path, axis: tuple[float, float, float], **kw) -> tuple[np.ndarray, str]:
+    """Run in.bondedRotation at OMEGA about axis; return the bond events and the log."""
+    variables = {
+        "inputDir": str(Path(__file__).parents[1] / "liggghts_inputs" / "verification"),
+        "timeStep": DT,
+        "nSteps": 4000,
+        "thermoEvery": 100,
+        "eventsPrefix": tmp_path / "events" / "events",
+        "diameter": DIAMETER,
+        "gap": GAP,
+        "ax": axis[0],
+        "ay": axis[1],
+        "az": axis[2],
+        "period": 2 * math.pi / OMEGA,
+        **BOND,
+        **kw,
+    }
+    log = liggghts("in.bondedRotation", variables, tmp_path)
+    _, records = read_events(tmp_path / "events")
+    return records, log
+
+
+OMEGA = 10.0  # [rad/s]: 1e-4 rad per step, breakage after 1250 and 2500 steps
+
+
+@pytest.mark.parametrize("mode", ["bending", "twisting"])
+def test_bending_and_twisting_breakage(tmp_path: Path, mode: str) -> None:
+    """SPEC criteria with the moments alone: one particle turned about its own centre at
+    omega, the bond (R_B = R, J = pi R_B^4 / 2) loads its moment by omega dt per step.
+
+    - bending (axis across the bond): Mt = S_n (J/2) theta, sigma = 2 |Mt| R_B / J =
+      S_n R_B theta; breaks at theta = sigma_max / (S_n R_B). The contact point also
+      moves (crj omega): tau = S_t crj theta = 2.8e5 Pa at breakage, below tau_max;
+    - twisting (axis along the bond): Mn = S_t J theta, tau = |Mn| R_B / J = S_t R_B theta;
+      breaks at theta = tau_max / (S_t R_B), sigma = 0.
+
+    Tolerance: one step of the breakage, one increment of the stress (as for tension).
+    """
+    axis = (0.0, 0.0, 1.0) if mode == "bending" else (1.0, 0.0, 0.0)
+    records, log = rotate(tmp_path, axis)
+    assert "not located in any whitelist" not in log
+    step, sigma, tau = breakage(records)
+    r_b = BOND["radiusMultiplier"] * DIAMETER / 2
+    if mode == "bending":
+        per_step = BOND["normalStiffness"] * r_b * OMEGA * DT  # sigma increment
+        limit, stress, other = BOND["normalStrength"], sigma, tau
+        crj = DIAMETER / 2 + GAP / 2
+        other_expected = BOND["tangentialStiffness"] * crj * OMEGA * DT * (step - 1)
+        assert other == pytest.approx(other_expected, rel=1e-2)
+    else:
+        per_step = BOND["tangentialStiffness"] * r_b * OMEGA * DT  # tau increment
+        limit, stress, other = BOND["shearStrength"], tau, sigma
+        assert other == pytest.approx(0.0, abs=1e-6 * limit)
+    assert abs(step - (1 + math.ceil(limit / per_step))) <= 1
+    assert limit <= stress <= limit + per_step * (1 + 1e-6)
+
+
+def test_bond_damping_decay(tmp_path: Path) -> None:
+    """A free bonded pair pulled apart by +-F from rest rings about e = F / k_n and decays
+    at the closed-form rate of the damped spring, m* e'' = F - k_n e - c_n e', with
+    c_n = 2 zeta sqrt(m* k_n) (k_n = S_n A, m* = m / 2):
+    e(t) = F/k_n (1 - exp(-zeta w t) (cos w_d t + zeta / sqrt(1 - zeta^2) sin w_d t)),
+    w = sqrt(k_n / m*), w_d = w sqrt(1 - zeta^2). The extension stays in [0, 2 F/k_n]: the
+    tension-only spring never goes slack.
+
+    ~470 steps per period, velocity Verlet with the dashpot on the step's velocity:
+    phase and amplitude errors O((w dt)^2) ~ 2e-4 per period; tolerance 1 % of F/k_n over
+    ten periods, and the measured log decrement within 2 % of 2 pi zeta / sqrt(1 - zeta^2)
+    (it is the ratio of successive peaks, each found to a step).
+    """
+    zeta, force, dt = 0.05, 2.5, 1.0e-6
+    out = tmp_path / "distance.txt"
+    variables = {
+        "inputDir": str(Path(__file__).parents[1] / "liggghts_inputs" / "verification"),
+        "timeStep": dt,
+        "nSteps": 5000,
+        "eventsPrefix": tmp_path / "events" / "events",
+        "diameter": DIAMETER,
+        "gap": GAP,
+        "force": force,
+        "outFile": out,
+        **{**BOND, "dampingRatio": zeta},
+    }
+    liggghts("in.bondedOscillation", variables, tmp_path)
+    data = np.loadtxt(out, comments="#", ndmin=2)
+    t, extension = data[:, 0], data[:, 1] - (DIAMETER + GAP)
+    mass = 2100 * math.pi * DIAMETER**3 / 6
+    m_eff, k_n = mass / 2, BOND["normalStiffness"] * AREA
+    omega = math.sqrt(k_n / m_eff)
+    omega_d = omega * math.sqrt(1 - zeta**2)
+    static = force / k_n
+    # the forces act from t = 0; the bond forms at the first step, 1e-4 of the static
+    # extension later
+    tau = t
+    closed = static * (
+        1
+        - np.exp(-zeta * omega * tau)
+        * (np.cos(omega_d * tau) + zeta / math.sqrt(1 - zeta**2) * np.sin(omega_d * tau))
+    )
+    assert np.max(np.abs(extension - closed)) < 1e-2 * static
+    assert extension.min() > -1e-3 * static and extension.max() < 2 * static
+    peaks = [
+        i
+        for i in range(1, len(t) - 1)
+        if extension[i] > extension[i - 1] and extension[i] >= extension[i + 1]
+    ]
+    amplitudes = extension[peaks] - static
+    decrement = np.log(amplitudes[:-1] / amplitudes[1:]).mean()
+    assert decrement == pytest.approx(2 * math.pi * zeta / math.sqrt(1 - zeta**2), rel=0.02)
+    _, records = read_events(tmp_path / "events")
+    assert int((records["kind"] == KIND["bondBroken"]).sum()) == 0

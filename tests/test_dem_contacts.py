@@ -38,7 +38,9 @@ INPUTS = ROOT / "liggghts_inputs" / "contacts"
 GLASS = {"youngsModulus": 4.8e10, "poissonsRatio": 0.20, "density": 2800.0}
 LIMESTONE = {"youngsModulus": 2.0e10, "poissonsRatio": 0.25, "density": 2500.0}
 MAGNESIUM_ALLOY = {"youngsModulus": 4.0e10, "poissonsRatio": 0.35, "density": 1800.0}
-ALUMINIUM_ALLOY = {"youngsModulus": 7.0e10, "poissonsRatio": 0.33, "density": 2699.0}
+# Chung & Ooi Table 1 gives nu = 0.30 for the aluminium alloy (an earlier version of this
+# file had 0.33, the handbook value of pure aluminium).
+ALUMINIUM_ALLOY = {"youngsModulus": 7.0e10, "poissonsRatio": 0.30, "density": 2699.0}
 ALUMINA = {"youngsModulus": 3.8e11, "poissonsRatio": 0.23, "density": 4000.0}
 # The shotcrete aggregate and steel (SPEC section 3; E = 2 G (1 + nu)).
 AGGREGATE = {"youngsModulus": 5.2e7, "poissonsRatio": 0.3, "density": 2100.0}
@@ -319,3 +321,40 @@ def test_oblique_sliding_damped(tmp_path: Path) -> None:
     dt = h[1, 0] - h[0, 0]
     coulomb = mu * np.clip(h[:, 2], 0.0, None).sum() * dt / mass  # per unit mass
     assert vt - h[-1, 4] == pytest.approx(coulomb, rel=0.03)
+
+
+def test_rolling_resistance_deceleration(tmp_path: Path) -> None:
+    """A sphere rolling on a steel floor under gravity slows at the closed-form rate of
+    the rolling-resistance torque (epsd2, at its limit mu_r R F_n with F_n = m g):
+    m a = -F_t, I alpha = F_t R - mu_r R m g, a = alpha R, I = 2/5 m R^2
+    => a = -5/7 mu_r g (1.051 m/s^2 for mu_r = 0.15, SPEC section 3), for every size.
+
+    The torque spring (k_r = k_t R^2) winds up to the limit within microseconds and the
+    contact rolls without slip (the friction needed, 2/7 mu_r m g, is far below mu m g);
+    the deceleration is fitted over 0.05-0.2 s (the contact's own period under m g is
+    ~10 ms, 2000 steps of 5 us). Tolerance 1 %: a rolling law off by its
+    effective radius or by the 2/7 of the rotational inertia is off by 40 % or more.
+    """
+    from test_dem_events import plane
+    from test_dem_paste import DENSITY, DIAMETERS, run_on_walls, write_materials
+
+    mu_r, g, v0 = 0.15, 9.81, 1.0
+    n_types = write_materials(tmp_path / "materials.lmp", [0.0], rollingFriction=mu_r)
+    e_star = ct.effective_modulus(AGGREGATE["youngsModulus"], 0.3, STEEL["wallYoungsModulus"], 0.35)
+    particles = []
+    for k, d in enumerate(DIAMETERS):
+        r = d / 2
+        weight = ct.sphere_mass(d, DENSITY) * g
+        overlap = (3 * weight / (4 * e_star * math.sqrt(r))) ** (2 / 3)  # Hertz under m g
+        particles += [
+            f"create_atoms 1 single -0.25 {r - overlap!r} {-0.037 + 0.02 * k!r} units box",
+            f"set atom {k + 1} diameter {d!r} density {DENSITY!r} vx {v0!r} omegaz {-v0 / r!r}",
+        ]
+    floor = plane([-0.3, 0.0, -0.06], [0, 0, 0.12], [0.33, 0, 0], 2, 2)  # y = 0, normal +y
+    box = (-0.3, 0.03, -0.01, 0.02, -0.06, 0.06)
+    state = run_on_walls(tmp_path, n_types, particles, [floor], "off", 0.2, 5e-6, box)
+    t, vx = state["time"], state["vx"]
+    late = t >= 0.05
+    for k, d in enumerate(DIAMETERS):
+        slope = np.polyfit(t[late], vx[late, k], 1)[0]
+        assert -slope == pytest.approx(5 / 7 * mu_r * g, rel=0.01), f"{d * 1e3:g} mm"

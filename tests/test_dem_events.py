@@ -221,7 +221,11 @@ def test_deposit_arrival_and_bond_events(tmp_path: Path) -> None:
     _, records = read_events(tmp_path / "events")
     got = counts(records)
     assert got["bondFormed"] == 2 and got["arrived"] == 2
-    assert sum(got.values()) == 4, got  # no contact, breakage, rebound or wall touch
+    # the tension-only bonds let particle 2 touch particle 1 and press it on the wall;
+    # nothing breaks or rebounds
+    touches = {"particleParticle": 1, "particleSprayedWall": 1, "firstSprayedWallContact": 1}
+    assert {kind: got[kind] for kind in touches} == touches
+    assert sum(got.values()) == 4 + 3, got
     formed = records[records["kind"] == KIND["bondFormed"]]
     wall_bond, pair_bond = sorted(formed, key=lambda r: r["idJ"])
     assert (wall_bond["idI"], wall_bond["idJ"], wall_bond["time"]) == (1, -1, pytest.approx(1e-5))

@@ -34,6 +34,7 @@ NAMES = {
     "TANGENTIAL_HISTORY_BONDED": "history/bonded",
     "COHESION_OFF": None,
     "COHESION_BOND": "bond",
+    "COHESION_PASTE": "paste",
     "COHESION_SJKR": "sjkr",
     "ROLLING_EPSD2": "epsd2",
     "SURFACE_DEFAULT": "default",

@@ -18,6 +18,10 @@ slump test (``slump``), see :mod:`casesetup.slump`
     ``demDomain_*`` around the floor and the lifted cone.
 time-step guard (``timestepGuard``), see :mod:`casesetup.timestep_guard`
     ``timestepGuard_safeStep``, ``timestepGuard_impactSpeed`` (the speed used).
+cohesion (``contacts/cohesionModel``: paste, bond or off)
+    ``cohesion_paste``, ``cohesion_bond``: 1 for the chosen model, else 0 (LIGGGHTS's
+    ``if`` compares numbers only). The ``paste`` section is checked
+    (:func:`casesetup.paste.paste_law`) before any run.
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ from casesetup import contact_theory as ct
 from casesetup import slump
 from casesetup.insertion import insertion_plan
 from casesetup.parameters import CaseParameters
+from casesetup.paste import paste_law
 from casesetup.timestep_guard import timestep_limits
 
 
@@ -62,6 +67,16 @@ def _insertion(params: CaseParameters) -> dict[str, float]:
     }
 
 
+COHESION_MODELS = ("paste", "bond", "off")
+
+
+def _cohesion(params: CaseParameters) -> dict[str, float]:
+    model = params.word("contacts/cohesionModel", COHESION_MODELS)
+    if model == "paste" or params.has("paste"):
+        paste_law(params)
+    return {"cohesion_paste": float(model == "paste"), "cohesion_bond": float(model == "bond")}
+
+
 def derived_variables(params: CaseParameters) -> dict[str, float]:
     """The derived DEM variables of the case, by LIGGGHTS name."""
     out: dict[str, float] = {}
@@ -73,6 +88,8 @@ def derived_variables(params: CaseParameters) -> dict[str, float]:
         out.update(_insertion(params))
     if params.has("slump"):
         out.update(slump.derived_variables(params))
+    if params.has("contacts/cohesionModel"):
+        out.update(_cohesion(params))
     if params.has("timestepGuard"):
         check = timestep_limits(params)
         out["timestepGuard_safeStep"] = check.safe_step

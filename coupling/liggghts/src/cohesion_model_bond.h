@@ -21,6 +21,17 @@
     wall). Fn > 0 is compression. Ft and Mt are kept perpendicular to the
     current normal (projected, length kept). Breakage when
         -Fn/A + 2 |Mt| R_B / J >= sigma_max  or  |Ft|/A + |Mn| R_B / J >= tau_max.
+    The normal spring carries tension only (Fn <= 0): the paste yields in
+    compression and hands compression over to Hertz, so a bond that forms
+    when the coats first touch stores no energy on the approach (SPEC
+    section 4; the undamped compressive bond returned the impact energy).
+    Every spring has a dashpot in parallel, zeta times the critical damping
+    of its mode (bondDampingRatio): c_n = 2 zeta sqrt(m* k_n) (normal, while
+    in tension), c_t = 2 zeta sqrt(m* k_t), c_tw = 2 zeta sqrt(I* k_tw),
+    c_b = 2 zeta sqrt(I* k_b), with k_n = S_n A, k_t = S_t A, k_tw = S_t J,
+    k_b = S_n J/2, m* and I* = 2/5 m R^2 the pair's effective mass and moment
+    of inertia (m_i, I_i for a wall). The dashpot forces are not stored and
+    do not enter the breakage criterion (the spring loads are the bond's).
     Loads act on i as F = Fn n + Ft, M = Mn n + Mt - cri n x Ft (and the
     opposite force, -M - crj n x Ft on j). The bond acts whether or not the
     physical spheres overlap (Hertz acts in addition when they do); with
@@ -28,7 +39,7 @@
 
     Material tables (fix property/global): bondNormalStiffness,
     bondTangentialStiffness, bondNormalStrength, bondShearStrength,
-    bondRadiusMultiplier, bondFormation (peratomtypepair), contactRadiusOffset
+    bondRadiusMultiplier, bondDampingRatio, bondFormation (peratomtypepair), contactRadiusOffset
     (peratomtype), sprayedWallX and bondingZone (scalar). Per-contact
     history: bondState (0 none, 1 intact, 2 broken), bondFn, bondFt_xyz,
     bondMn, bondMt_xyz, bondFormationTime. Intact bonds per particle: fix
@@ -81,7 +92,8 @@ namespace ContactModels
     CohesionModel(LAMMPS * lmp, IContactHistorySetup * hsetup, class ContactModelBase * cmb) :
         CohesionModelBase(lmp, hsetup, cmb),
         isWall_(cmb->is_wall()),
-        Sn_(NULL), St_(NULL), sigmaMax_(NULL), tauMax_(NULL), lambda_(NULL), formation_(NULL), offset_(NULL),
+        Sn_(NULL), St_(NULL), sigmaMax_(NULL), tauMax_(NULL), lambda_(NULL), zeta_(NULL), formation_(NULL),
+        offset_(NULL),
         sprayedWallX_(0.0), bondingZone_(0.0),
         bondCount_(NULL),
         events_(NULL)
@@ -106,12 +118,7 @@ namespace ContactModels
     {
         // a fix may only be added here for the pair style: fix wall/gran calls this
         // from its constructor, while the fix list is being extended
-        if (!isWall_ && !SHOTCRETE_PARAMS::findBondCount(lmp))
-        {
-            const char *args[11] = {"bondCount_", "all", "property/atom", "bondCount", "vector",
-                                    "no", "no", "no", "0", "0", "-1"};
-            modify->add_fix_property_atom(11, const_cast<char **>(args), "cohesion_model bond");
-        }
+        if (!isWall_) SHOTCRETE_PARAMS::addBondCount(lmp, "cohesion_model bond");
     }
 
     void connectToProperties(PropertyRegistry & registry)
@@ -122,6 +129,7 @@ namespace ContactModels
         registry.registerProperty("bondNormalStrength", &SHOTCRETE_PARAMS::createBondNormalStrength);
         registry.registerProperty("bondShearStrength", &SHOTCRETE_PARAMS::createBondShearStrength);
         registry.registerProperty("bondRadiusMultiplier", &SHOTCRETE_PARAMS::createBondRadiusMultiplier);
+        registry.registerProperty("bondDampingRatio", &SHOTCRETE_PARAMS::createBondDampingRatio);
         registry.registerProperty("bondFormation", &SHOTCRETE_PARAMS::createBondFormation);
         registry.registerProperty("contactRadiusOffset", &SHOTCRETE_PARAMS::createContactRadiusOffset);
         registry.registerProperty("sprayedWallX", &SHOTCRETE_PARAMS::createSprayedWallX);
@@ -131,6 +139,7 @@ namespace ContactModels
         registry.connect("bondNormalStrength", sigmaMax_, caller);
         registry.connect("bondShearStrength", tauMax_, caller);
         registry.connect("bondRadiusMultiplier", lambda_, caller);
+        registry.connect("bondDampingRatio", zeta_, caller);
         registry.connect("bondFormation", formation_, caller);
         registry.connect("contactRadiusOffset", offset_, caller);
         registry.connect("sprayedWallX", sprayedWallX_, caller);
@@ -159,9 +168,7 @@ namespace ContactModels
     {
         // the pair pass recounts the particle-particle bonds of all owned particles
         if (isWall_ || !sidata.computeflag) return;
-        double **count = bondCount_->array_atom;
-        const int nlocal = atom->nlocal;
-        for (int i = 0; i < nlocal; i++) count[i][0] = 0.0;
+        SHOTCRETE_PARAMS::resetPairLinks(lmp, bondCount_);
     }
 
     void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -255,7 +262,7 @@ namespace ContactModels
   private:
     const bool isWall_;
     int historyOffset_;
-    double **Sn_, **St_, **sigmaMax_, **tauMax_, **lambda_, **formation_;
+    double **Sn_, **St_, **sigmaMax_, **tauMax_, **lambda_, **zeta_, **formation_;
     double *offset_;
     double sprayedWallX_, bondingZone_;
     FixPropertyAtom *bondCount_;
@@ -302,10 +309,16 @@ namespace ContactModels
         const double dformExcess = offset_[a] + offset_[b];   // gap at which the spheres touch
         const double gap = c.j >= 0 ? c.r - (c.radi + c.radj) : c.r - c.radi;
 
+        Motion motion;
+        bool haveMotion = false;
         if (update_history)
         {
             if (h[STATE] == INTACT)
-                advance(c, h, A, J);
+            {
+                relativeMotion(c, motion);
+                haveMotion = true;
+                advance(c, motion, h, A, J);
+            }
             else if (h[STATE] == NONE)
             {
                 if (gap < dformExcess && formation_[a][b] != 0.0 && inBondingRegion(c))
@@ -343,12 +356,19 @@ namespace ContactModels
             }
         }
         if (h[STATE] != INTACT) return false;
+        if (!haveMotion) relativeMotion(c, motion);
 
-        // loads on i, opposite on j
-        double F[3], M[3], enCrossFt[3];
-        vectorAddMultiple3D(&h[FT], h[FN], c.en, F);
-        vectorAddMultiple3D(&h[MT], h[MN], c.en, M);
-        vectorCross3D(c.en, &h[FT], enCrossFt);
+        // spring and dashpot loads on i, opposite on j; the dashpots act on the motion
+        // of the contact point like the springs, the normal one only while in tension
+        double F[3], M[3], Ft[3], enCrossFt[3];
+        double cn, ct, ctw, cb;
+        dampingCoefficients(c, A, J, cn, ct, ctw, cb);
+        const double Fn = h[FN] - (h[FN] < 0.0 ? cn * motion.vn : 0.0);
+        vectorAddMultiple3D(&h[FT], -ct, motion.vt, Ft);
+        vectorAddMultiple3D(Ft, Fn, c.en, F);
+        vectorAddMultiple3D(&h[MT], -cb, motion.wt, M);
+        vectorAddMultiple3D(M, h[MN] - ctw * motion.wn, c.en, M);
+        vectorCross3D(c.en, Ft, enCrossFt);
         vectorAdd3D(i_forces.delta_F, F, i_forces.delta_F);
         vectorAdd3D(i_forces.delta_torque, M, i_forces.delta_torque);
         vectorAddMultiple3D(i_forces.delta_torque, -c.cri, enCrossFt, i_forces.delta_torque);
@@ -362,14 +382,13 @@ namespace ContactModels
         return true;
     }
 
-    void advance(const Contact & c, double * h, double A, double J) const
-    {
-        using namespace BondHistory;
-        const int a = c.itype, b = c.jtype;
-        const double dt = update->dt;
-        const double * const en = c.en;
+    // relative motion of the contact point of i against j: normal and tangential
+    // velocity, normal (twisting) and tangential (bending) angular velocity
+    struct Motion { double vn, vt[3], wn, wt[3]; };
 
-        // relative velocity of the contact point, and relative angular velocity
+    static void relativeMotion(const Contact & c, Motion & m)
+    {
+        const double * const en = c.en;
         double vrel[3], wsum[3], wrel[3], tmp[3];
         vectorSubtract3D(c.v_i, c.v_j, vrel);
         vectorScalarMult3D(c.omega_i, c.cri, wsum);
@@ -380,41 +399,59 @@ namespace ContactModels
         }
         else
             vectorCopy3D(c.omega_i, wrel);
-        const double vn = vectorDot3D(vrel, en);
-        double vt[3];
-        vectorAddMultiple3D(vrel, -vn, en, vt);
+        m.vn = vectorDot3D(vrel, en);
+        vectorAddMultiple3D(vrel, -m.vn, en, m.vt);
         vectorCross3D(wsum, en, tmp);
-        vectorSubtract3D(vt, tmp, vt);
-        const double wn = vectorDot3D(wrel, en);
-        double wt[3];
-        vectorAddMultiple3D(wrel, -wn, en, wt);
-
-        h[FN] -= vn * Sn_[a][b] * A * dt;
-        rotateWithNormal(&h[FT], en);
-        vectorAddMultiple3D(&h[FT], -St_[a][b] * A * dt, vt, &h[FT]);
-        h[MN] -= wn * St_[a][b] * J * dt;
-        rotateWithNormal(&h[MT], en);
-        vectorAddMultiple3D(&h[MT], -Sn_[a][b] * 0.5 * J * dt, wt, &h[MT]);
+        vectorSubtract3D(m.vt, tmp, m.vt);
+        m.wn = vectorDot3D(wrel, en);
+        vectorAddMultiple3D(wrel, -m.wn, en, m.wt);
     }
 
-    // intact bonds per owned particle; ghosts are counted by their owner
-    void count(const Contact & c)
+    void advance(const Contact & c, const Motion & m, double * h, double A, double J) const
     {
-        double **n = bondCount_->array_atom;
-        if (c.j >= 0)
+        using namespace BondHistory;
+        const int a = c.itype, b = c.jtype;
+        const double dt = update->dt;
+        const double * const en = c.en;
+
+        // tension only: the compressed paste yields, Hertz carries compression
+        h[FN] = std::min(h[FN] - m.vn * Sn_[a][b] * A * dt, 0.0);
+        rotateWithNormal(&h[FT], en);
+        vectorAddMultiple3D(&h[FT], -St_[a][b] * A * dt, m.vt, &h[FT]);
+        h[MN] -= m.wn * St_[a][b] * J * dt;
+        rotateWithNormal(&h[MT], en);
+        vectorAddMultiple3D(&h[MT], -Sn_[a][b] * 0.5 * J * dt, m.wt, &h[MT]);
+    }
+
+    // dashpots of the four bond modes (see the header comment)
+    void dampingCoefficients(const Contact & c, double A, double J, double & cn, double & ct,
+                             double & ctw, double & cb) const
+    {
+        const int a = c.itype, b = c.jtype;
+        const double zeta = zeta_[a][b];
+        if (zeta == 0.0)
         {
-            n[c.i][0] += 1.0;
-            if (c.j < atom->nlocal) n[c.j][0] += 1.0;
+            cn = ct = ctw = cb = 0.0;
             return;
         }
-        const double stamp = SHOTCRETE_PARAMS::passStamp(lmp);
-        if (n[c.i][2] != stamp)
+        const double *rmass = atom->rmass;
+        const double mi = rmass[c.i];
+        const double Ii = 0.4 * mi * c.radi * c.radi;
+        double meff = mi, Ieff = Ii;
+        if (c.j >= 0)
         {
-            n[c.i][1] = 0.0;
-            n[c.i][2] = stamp;
+            const double mj = rmass[c.j];
+            const double Ij = 0.4 * mj * c.radj * c.radj;
+            meff = mi * mj / (mi + mj);
+            Ieff = Ii * Ij / (Ii + Ij);
         }
-        n[c.i][1] += 1.0;
+        cn = 2.0 * zeta * sqrt(meff * Sn_[a][b] * A);
+        ct = 2.0 * zeta * sqrt(meff * St_[a][b] * A);
+        ctw = 2.0 * zeta * sqrt(Ieff * St_[a][b] * J);
+        cb = 2.0 * zeta * sqrt(Ieff * Sn_[a][b] * 0.5 * J);
     }
+
+    void count(const Contact & c) { SHOTCRETE_PARAMS::countLink(lmp, bondCount_, c.i, c.j); }
   };
 }
 }

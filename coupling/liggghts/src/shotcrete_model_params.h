@@ -2,9 +2,10 @@
     shotcrete-cfd-dem: the project's LIGGGHTS styles.
 
     Range-checked readers of the fix property/global tables used by the
-    project's contact models (cohesion_model_bond.h, surface_model_events.h)
-    and by fix collision/events, and the per-particle bond count that the
-    bond model keeps in fix property/atom "bondCount".
+    project's contact models (cohesion_model_bond.h, cohesion_model_paste.h,
+    surface_model_events.h) and by fix collision/events, and the per-particle
+    count of intact bonds (or paste links) that those cohesion models keep in
+    fix property/atom "bondCount".
 
     SPDX-License-Identifier: GPL-3.0-or-later
 ------------------------------------------------------------------------- */
@@ -15,6 +16,7 @@
 #include <sstream>
 #include <string>
 #include "error.h"
+#include "atom.h"
 #include "fix_property_atom.h"
 #include "fix_property_global.h"
 #include "modify.h"
@@ -126,6 +128,34 @@ namespace SHOTCRETE_PARAMS
     inline ScalarProperty *createBondingZone(PropertyRegistry &r, const char *caller, bool)
     { return scalar(r, "bondingZone", caller, 0.0, true, HUGE_VALUE, false); }
 
+    // bond spring damping: fraction of the critical damping of each bond mode [-]
+    inline MatrixProperty *createBondDampingRatio(PropertyRegistry &r, const char *caller, bool)
+    { return typePairTable(r, "bondDampingRatio", caller, 0.0, false, HUGE_VALUE, false); }
+
+    // Paste film (cohesion_model_paste.h), per material pair
+    // 1: the two types have paste between them (e.g. aggregate-aggregate, aggregate-sprayed wall)
+    inline MatrixProperty *createPasteContact(PropertyRegistry &r, const char *caller, bool)
+    {
+        MatrixProperty *m = typePairTable(r, "pasteContact", caller, 0.0, false, 1.0, false);
+        for (int i = 1; i < m->rows; i++)
+            for (int j = 1; j < m->cols; j++)
+                if (m->data[i][j] != 0.0 && m->data[i][j] != 1.0)
+                    r.getLAMMPS()->error->all(FLERR, "pasteContact entries must be 0 or 1 (needed by cohesion_model paste)");
+        return m;
+    }
+    // plastic viscosity of the paste [Pa s]
+    inline MatrixProperty *createPasteViscosity(PropertyRegistry &r, const char *caller, bool)
+    { return typePairTable(r, "pasteViscosity", caller, 0.0, false, HUGE_VALUE, false); }
+    // yield stress of the paste bridge [Pa]
+    inline MatrixProperty *createPasteYieldStress(PropertyRegistry &r, const char *caller, bool)
+    { return typePairTable(r, "pasteYieldStress", caller, 0.0, false, HUGE_VALUE, false); }
+    // smallest film thickness of the squeeze film (asperities, fine sand) [m]
+    inline MatrixProperty *createPasteRoughness(PropertyRegistry &r, const char *caller, bool)
+    { return typePairTable(r, "pasteRoughness", caller, 0.0, true, 1.0, true); }
+    // gap over which the film forces act [m]
+    inline MatrixProperty *createPasteFilmRange(PropertyRegistry &r, const char *caller, bool)
+    { return typePairTable(r, "pasteFilmRange", caller, 0.0, true, 1.0, true); }
+
     /* ------------------------------------------------------------------
        Intact bonds per particle, fix property/atom "bondCount" (3 columns):
        [0] bonds to particles, recounted in every force pass of the pair style;
@@ -140,6 +170,43 @@ namespace SHOTCRETE_PARAMS
     {
         return static_cast<LAMMPS_NS::FixPropertyAtom *>(
             lmp->modify->find_fix_property("bondCount", "property/atom", "vector", 3, 0, "bond model", false));
+    }
+
+    // one intact bond (or paste link) of particle i with j (j < 0: a wall) in this
+    // force pass; ghosts are counted by their owner
+    inline void countLink(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixPropertyAtom *bondCount, int i, int j)
+    {
+        double **n = bondCount->array_atom;
+        if (j >= 0)
+        {
+            n[i][0] += 1.0;
+            if (j < lmp->atom->nlocal) n[j][0] += 1.0;
+            return;
+        }
+        const double stamp = passStamp(lmp);
+        if (n[i][2] != stamp)
+        {
+            n[i][1] = 0.0;
+            n[i][2] = stamp;
+        }
+        n[i][1] += 1.0;
+    }
+
+    // the pair pass recounts the particle-particle links of all owned particles
+    inline void resetPairLinks(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixPropertyAtom *bondCount)
+    {
+        double **count = bondCount->array_atom;
+        const int nlocal = lmp->atom->nlocal;
+        for (int i = 0; i < nlocal; i++) count[i][0] = 0.0;
+    }
+
+    // the bondCount fix, created by the pair style's bond or paste model
+    inline void addBondCount(LAMMPS_NS::LAMMPS *lmp, const char *caller)
+    {
+        if (findBondCount(lmp)) return;
+        const char *args[11] = {"bondCount_", "all", "property/atom", "bondCount", "vector",
+                                "no", "no", "no", "0", "0", "-1"};
+        lmp->modify->add_fix_property_atom(11, const_cast<char **>(args), caller);
     }
 
     inline int intactBonds(LAMMPS_NS::LAMMPS *lmp, const LAMMPS_NS::FixPropertyAtom *bondCount, int i)

@@ -1,0 +1,285 @@
+/* ----------------------------------------------------------------------
+    shotcrete-cfd-dem: the project's LIGGGHTS styles.
+
+    Cohesion model "paste": the fresh-concrete paste between coated
+    aggregate particles, and between a particle and the sprayed wall (SPEC
+    section 4; docs/dem_models.md gives the derivation and the choice). A
+    Bingham paste (yield stress sigma_y, plastic viscosity mu_p) acts through
+    two forces along the line of centres, added to the plain contact
+    (Hertz-Mindlin, its damping, friction and rolling resistance unchanged):
+
+    - a squeeze-film dashpot, F = -c v_n, while the bodies do not touch and
+      their gap g is below the film range h_f (0 < g < h_f). Its coefficient
+      is the Reynolds squeeze-film force 6 pi mu_p R*^2 v / g averaged over
+      the paste layer, from the coats' thickness h_L = offset_i + offset_j
+      down to the roughness h_a, and applied over h_f:
+          c = 6 pi mu_p R*^2 ln(h_L / h_a) / h_f,
+      so that crossing the film costs the same momentum as the full Reynolds
+      film, D = c h_f / m* = 6 pi mu_p R*^2 ln(h_L/h_a) / m*, whatever the
+      speed (Ennis, Tardos & Pfeffer 1991, Powder Technol. 65, 257), without
+      the 1/g stiffness of the exact law;
+    - the yield-stress adhesion of the paste bridge, a constant attraction
+          F_a = 2 pi sigma_y R* h_L
+      (the yield stress over the wetted disc, radius^2 = 2 R* h_L, of a coat
+      of thickness h_L), while g < h_f, touching or not: a particle at rest
+      in contact presses on its partner with F_a, which sets its friction
+      and rolling resistance (Coulomb mu F_a, epsd2 mu_r R* F_a), and it
+      comes off under a pull above F_a.
+
+    Both are forces of position in the film (a film of fixed thickness gives
+    the same momentum whatever the step): each step charges them on the part
+    of the step's path, [g - |v_n| dt/2, g + |v_n| dt/2], that lies in the
+    film (0 < g < h_f for the dashpot, g < h_f for the adhesion), so that a
+    particle crossing the film in a few steps still loses exactly c h_f of
+    momentum. Pairs and walls are reached up to h_f + maxSpeed dt / 2 for
+    that (setting pasteMaxSpeed, default 50 m/s).
+
+    Both act only between types with pasteContact 1 and in the bonding
+    region x >= sprayedWallX - bondingZone (the middle of the two centres, or
+    the particle's centre for a wall), so the jet does not clump. The model
+    keeps no per-contact state: its only cost is the film range h_f added to
+    the contact distance (patch 0002) and a few operations per contact.
+
+    Capture (docs/dem_models.md): a particle entering the film at normal speed
+    v0 reaches contact at v1 (approach against c, helped by F_a), leaves
+    the plain contact at e v1 (restitution e of the Hertz model) and escapes
+    the film only if e v1 exceeds the speed v* that the film stops within h_f
+    (against c and F_a). Without adhesion: stick iff v0 <= D (1 + 1/e), the
+    viscous Stokes criterion St <= (1 + 1/e) ln(h_L/h_a) of Ennis et al.
+    The paste only ever takes energy from an impact (the dashpot dissipates;
+    the adhesion gives F_a h_f on the way in and takes it back on the way
+    out after the contact has lost 1 - e^2 of the kinetic energy).
+
+    Material tables (fix property/global, peratomtypepair unless noted):
+    pasteContact (0/1), pasteViscosity [Pa s], pasteYieldStress [Pa],
+    pasteRoughness [m], pasteFilmRange [m]; contactRadiusOffset [m]
+    (peratomtype: the coat thickness), sprayedWallX and bondingZone
+    (scalars). Particles with a paste link (touching or within the film of
+    a paste contact) are counted in fix property/atom bondCount, as the
+    bond model counts intact bonds: that is what "deposited" and "unbonded"
+    mean to fix collision/events and dump particles/vtk.
+
+    SPDX-License-Identifier: GPL-3.0-or-later
+------------------------------------------------------------------------- */
+
+#ifdef COHESION_MODEL
+COHESION_MODEL(COHESION_PASTE,paste,41)
+#else
+#ifndef COHESION_MODEL_PASTE_H_
+#define COHESION_MODEL_PASTE_H_
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+#include "atom.h"
+#include "contact_models.h"
+#include "cohesion_model_base.h"
+#include "fix_property_atom.h"
+#include "math_extra_liggghts.h"
+#include "neighbor.h"
+#include "shotcrete_model_params.h"
+#include "update.h"
+
+namespace LIGGGHTS {
+namespace ContactModels
+{
+  template<>
+  class CohesionModel<COHESION_PASTE> : public CohesionModelBase
+  {
+  public:
+    CohesionModel(LAMMPS * lmp, IContactHistorySetup * hsetup, class ContactModelBase * cmb) :
+        CohesionModelBase(lmp, hsetup, cmb),
+        isWall_(cmb->is_wall()),
+        contact_(NULL), viscosity_(NULL), yieldStress_(NULL), roughness_(NULL), range_(NULL),
+        offset_(NULL), sprayedWallX_(0.0), bondingZone_(0.0), maxSpeed_(50.0), nTypes_(0),
+        bondCount_(NULL)
+    {}
+
+    void registerSettings(Settings & settings)
+    { settings.registerDoubleSetting("pasteMaxSpeed", maxSpeed_, 50.0); }
+
+    void postSettings(IContactHistorySetup *, ContactModelBase *)
+    {
+        if (maxSpeed_ <= 0.0) error->all(FLERR, "cohesion model paste: pasteMaxSpeed must be > 0 (m/s)");
+        // as in cohesion model bond: only the pair style may add the fix here
+        if (!isWall_) SHOTCRETE_PARAMS::addBondCount(lmp, "cohesion_model paste");
+    }
+
+    void connectToProperties(PropertyRegistry & registry)
+    {
+        const char *caller = "cohesion_model paste";
+        registry.registerProperty("pasteContact", &SHOTCRETE_PARAMS::createPasteContact);
+        registry.registerProperty("pasteViscosity", &SHOTCRETE_PARAMS::createPasteViscosity);
+        registry.registerProperty("pasteYieldStress", &SHOTCRETE_PARAMS::createPasteYieldStress);
+        registry.registerProperty("pasteRoughness", &SHOTCRETE_PARAMS::createPasteRoughness);
+        registry.registerProperty("pasteFilmRange", &SHOTCRETE_PARAMS::createPasteFilmRange);
+        registry.registerProperty("contactRadiusOffset", &SHOTCRETE_PARAMS::createContactRadiusOffset);
+        registry.registerProperty("sprayedWallX", &SHOTCRETE_PARAMS::createSprayedWallX);
+        registry.registerProperty("bondingZone", &SHOTCRETE_PARAMS::createBondingZone);
+        registry.connect("pasteContact", contact_, caller);
+        registry.connect("pasteViscosity", viscosity_, caller);
+        registry.connect("pasteYieldStress", yieldStress_, caller);
+        registry.connect("pasteRoughness", roughness_, caller);
+        registry.connect("pasteFilmRange", range_, caller);
+        registry.connect("contactRadiusOffset", offset_, caller);
+        registry.connect("sprayedWallX", sprayedWallX_, caller);
+        registry.connect("bondingZone", bondingZone_, caller);
+        if (force->cg_active()) error->cg(FLERR, caller);
+
+        bondCount_ = SHOTCRETE_PARAMS::findBondCount(lmp);
+        if (!bondCount_)
+            error->all(FLERR, "cohesion model paste in fix wall/gran needs fix property/atom bondCount: use "
+                              "cohesion paste in pair_style gran too, or define "
+                              "'fix bondCount all property/atom bondCount vector no no no 0 0 -1'");
+
+        // per type pair: c / R*^2 and F_a / R*; the lubrication log ln(h_L / h_a) must
+        // be positive where paste acts
+        const int n = registry.max_type();
+        nTypes_ = n;
+        dampingPerArea_.assign((n + 1) * (n + 1), 0.0);
+        adhesionPerRadius_.assign((n + 1) * (n + 1), 0.0);
+        double range = 0.0;
+        for (int a = 1; a <= n; a++)
+            for (int b = 1; b <= n; b++)
+            {
+                if (contact_[a][b] == 0.0) continue;
+                const double layer = offset_[a] + offset_[b];
+                if (layer <= roughness_[a][b])
+                {
+                    std::ostringstream msg;
+                    msg << "pasteRoughness (types " << a << " " << b << ") = " << roughness_[a][b]
+                        << " must be below the paste layer contactRadiusOffset_" << a << " + contactRadiusOffset_"
+                        << b << " = " << layer << " (needed by cohesion_model paste)";
+                    error->all(FLERR, msg.str().c_str());
+                }
+                range = std::max(range, range_[a][b]);
+                dampingPerArea_[a * (n + 1) + b] =
+                    6.0 * M_PI * viscosity_[a][b] * log(layer / roughness_[a][b]) / range_[a][b];
+                adhesionPerRadius_[a * (n + 1) + b] = 2.0 * M_PI * yieldStress_[a][b] * layer;
+            }
+        // pairs (and walls) whose step path reaches into the film must reach
+        // surfacesClose; the model keeps no history, so nothing else is needed
+        neighbor->register_contact_dist_extra(range + 0.5 * maxSpeed_ * update->dt);
+    }
+
+    void beginPass(SurfacesIntersectData & sidata, ForceData &, ForceData &)
+    {
+        if (isWall_ || !sidata.computeflag) return;
+        SHOTCRETE_PARAMS::resetPairLinks(lmp, bondCount_);
+    }
+
+    void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+    // touching: the adhesion (and the film dashpot for the part of a step spent in the
+    // film just before or after touching); the plain contact carries the rest
+    void surfacesIntersect(SurfacesIntersectData & sidata, ForceData & i_forces, ForceData & j_forces)
+    {
+        const int a = sidata.itype, b = sidata.jtype;
+        if (contact_[a][b] == 0.0) return;
+        const int j = isWall_ ? -1 : sidata.j;
+        if (!inPasteRegion(sidata.i, j, sidata.en, sidata.r)) return;
+        const double rEff = isWall_ ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
+        film(a, b, -sidata.deltan, sidata.vn, rEff, sidata.en, i_forces, j_forces);
+        if (sidata.computeflag) SHOTCRETE_PARAMS::countLink(lmp, bondCount_, sidata.i, j);
+    }
+
+    inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+    // within the film range, not touching: adhesion and the film dashpot
+    void surfacesClose(SurfacesCloseData & scdata, ForceData & i_forces, ForceData & j_forces)
+    {
+        const int a = scdata.itype, b = scdata.jtype;
+        if (contact_[a][b] == 0.0) return;
+        double en[3], r, gap, rEff;
+        int j;
+        if (isWall_)
+        {
+            // fix wall/gran hands over full intersect data with r and en set
+            const SurfacesIntersectData & sidata = static_cast<const SurfacesIntersectData &>(scdata);
+            r = sidata.r;
+            gap = r - scdata.radi;
+            if (gap >= range_[a][b] + 0.5 * maxSpeed_ * update->dt) return;
+            vectorCopy3D(sidata.en, en);
+            rEff = scdata.radi;
+            j = -1;
+        }
+        else
+        {
+            r = sqrt(scdata.rsq);
+            gap = r - scdata.radsum;
+            if (gap >= range_[a][b] + 0.5 * maxSpeed_ * update->dt) return;
+            vectorScalarMult3D(scdata.delta, 1.0 / r, en);
+            rEff = scdata.radi * scdata.radj / scdata.radsum;
+            j = scdata.j;
+        }
+        if (!inPasteRegion(scdata.i, j, en, r)) return;
+        double vrel[3];
+        vectorSubtract3D(scdata.v_i, scdata.v_j, vrel);
+        const double vn = vectorDot3D(vrel, en);
+        if (!film(a, b, gap, vn, rEff, en, i_forces, j_forces)) return;
+        scdata.has_force_update = true;
+        if (scdata.computeflag && gap < range_[a][b])
+            SHOTCRETE_PARAMS::countLink(lmp, bondCount_, scdata.i, j);
+    }
+
+  private:
+    const bool isWall_;
+    double **contact_, **viscosity_, **yieldStress_, **roughness_, **range_;
+    double *offset_;
+    double sprayedWallX_, bondingZone_, maxSpeed_;
+    int nTypes_;
+    std::vector<double> dampingPerArea_, adhesionPerRadius_;   // c / R*^2, F_a / R*
+    FixPropertyAtom *bondCount_;
+
+    inline double adhesion(int a, int b, double rEff) const
+    { return adhesionPerRadius_[a * (nTypes_ + 1) + b] * rEff; }
+
+    // the middle of the centres (the particle centre for a wall) in the bonding region
+    inline bool inPasteRegion(int i, int j, const double *en, double r) const
+    {
+        double **x = atom->x;
+        const double xm = j >= 0 ? x[i][0] - 0.5 * r * en[0] : x[i][0];
+        return xm >= sprayedWallX_ - bondingZone_;
+    }
+
+    // Length of [lo, hi] inside [from, to].
+    static inline double inside(double lo, double hi, double from, double to)
+    { return std::max(0.0, std::min(hi, to) - std::max(lo, from)); }
+
+    // The film forces at gap g (< 0: overlap) and normal velocity vn (dg/dt): the
+    // dashpot on the share of the step's path [g - |vn| dt/2, g + |vn| dt/2] inside
+    // (0, h_f), the adhesion on its share below h_f. Returns whether any acted.
+    inline bool film(int a, int b, double g, double vn, double rEff, const double *en,
+                     ForceData & i_forces, ForceData & j_forces) const
+    {
+        const double h = range_[a][b];
+        const double half = 0.5 * fabs(vn) * update->dt;
+        double inFilm, belowRange;
+        if (half > 0.0)
+        {
+            inFilm = inside(g - half, g + half, 0.0, h) / (2.0 * half);
+            belowRange = inside(g - half, g + half, -HUGE_VAL, h) / (2.0 * half);
+        }
+        else
+        {
+            inFilm = (g > 0.0 && g < h) ? 1.0 : 0.0;
+            belowRange = g < h ? 1.0 : 0.0;
+        }
+        if (belowRange == 0.0) return false;
+        const double damping = dampingPerArea_[a * (nTypes_ + 1) + b] * rEff * rEff;
+        apply(-inFilm * damping * vn - belowRange * adhesion(a, b, rEff), en, i_forces, j_forces);
+        return true;
+    }
+
+    // a normal force Fn along en on i (Fn > 0 pushes the bodies apart), opposite on j
+    inline void apply(double Fn, const double *en, ForceData & i_forces, ForceData & j_forces) const
+    {
+        vectorAddMultiple3D(i_forces.delta_F, Fn, en, i_forces.delta_F);
+        if (!isWall_) vectorAddMultiple3D(j_forces.delta_F, -Fn, en, j_forces.delta_F);
+    }
+  };
+}
+}
+#endif // COHESION_MODEL_PASTE_H_
+#endif
