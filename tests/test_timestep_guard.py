@@ -196,3 +196,33 @@ def test_missing_guard_parameters_named(shotcrete: Path) -> None:
     proc = check_cli(shotcrete)
     assert proc.returncode == 2
     assert "timestepGuard/rayleighFraction" in proc.stderr
+
+
+def test_paste_film_limit(shotcrete: Path) -> None:
+    """The paste's film dashpot (contacts/cohesionModel paste): dt <= filmFraction m*/c.
+
+    The shortest relaxation time is that of the 4 mm particle on the sprayed wall,
+    m/c with c = 6 pi mu_p R^2 ln(h_L/h_a)/h_f (R* = R, one coat; two free 4 mm
+    particles have m*/c 1.5 times longer). Not binding with the case's values; with a
+    10 times more viscous paste it binds, at exactly 0.1 m/c.
+    """
+    params = load_parameters(shotcrete)
+    check = timestep_limits(params)
+    (film,) = [limit for limit in check.limits if limit.criterion == "paste film dashpot"]
+    mass = ct.sphere_mass(0.004, 2100)
+    damping = ct.film_damping(
+        params.scalar("paste/plasticViscosity"),
+        0.002,
+        params.scalar("particles/contactRadiusOffset"),
+        params.scalar("paste/roughness"),
+        params.scalar("paste/filmRange"),
+    )
+    assert film.reference_time == pytest.approx(mass / damping, rel=1e-12)
+    assert check.ok and check.binding is not film
+    set_parameters(shotcrete, paste__plasticViscosity=10 * params.scalar("paste/plasticViscosity"))
+    stiff = timestep_limits(load_parameters(shotcrete))
+    assert stiff.binding.criterion == "paste film dashpot"
+    assert stiff.safe_step == pytest.approx(0.1 * mass / (10 * damping), rel=1e-12)
+    set_parameters(shotcrete, contacts__cohesionModel="bond")
+    bond = timestep_limits(load_parameters(shotcrete))
+    assert "paste film dashpot" not in [limit.criterion for limit in bond.limits]

@@ -19,6 +19,13 @@ Bond oscillation
     of a bonded pair of equal spheres are: normal 2 k_n / m, shear with the rolling it
     drives 7 k_t / m, bending S_n J / I, twisting 2 S_t J / I (omega^2 each); sqrt(m/k_n)
     is the bond spring's time scale.
+Paste film (only with ``contacts/cohesionModel paste``)
+    ``dt <= timestepGuard/filmFraction * m*/c``, m*/c the relaxation time of the paste's
+    film dashpot (:mod:`casesetup.paste`), for the smallest particle on the sprayed wall
+    (if ``paste/toWall``) and for two smallest particles. The explicit update of a
+    dashpot multiplies the velocity by 1 - dt/tau per step instead of exp(-dt/tau):
+    (dt/tau)^2/2 = 0.5 % per step at 0.1, stable up to 2 (the film's momentum budget is
+    exact at any step).
 
 The highest expected impact speed is ``timestepGuard/maxImpactSpeed``; ``auto`` takes
 the nozzle exit air speed ``air/inletVelocity * (geometry/mixingDiameter /
@@ -34,6 +41,7 @@ from dataclasses import dataclass
 from casesetup import contact_theory as ct
 from casesetup.errors import ParameterError
 from casesetup.parameters import CaseParameters
+from casesetup.paste import paste_law
 
 
 class TimestepError(ParameterError):
@@ -170,6 +178,26 @@ def _bond_limit(params: CaseParameters, diameter: float, mass: float, steps: flo
     )
 
 
+def _film_limit(params: CaseParameters, diameter: float) -> StepLimit:
+    fraction = params.scalar("timestepGuard/filmFraction", gt=0, le=1)
+    law = paste_law(params)
+    # two free particles of the smallest size: m* = m/2 with the pair's R* and two coats
+    mass, damping, _ = law.contact("deposit", diameter)
+    times = {"pair": 0.5 * mass / damping}
+    if params.get("paste/toWall"):
+        mass, damping, _ = law.contact("wall", diameter)
+        times["on the sprayed wall"] = mass / damping
+    where = min(times, key=times.__getitem__)
+    return StepLimit(
+        "paste film dashpot",
+        times[where],
+        fraction,
+        "timestepGuard/filmFraction",
+        fraction,
+        f"{diameter * 1e3:g} mm {where}, m*/c",
+    )
+
+
 def timestep_limits(params: CaseParameters, time_step: float | None = None) -> TimestepCheck:
     """All limits of the case's DEM step (``time_step`` overrides ``dem/timeStep``)."""
     dt = params.scalar("dem/timeStep", gt=0) if time_step is None else time_step
@@ -218,6 +246,8 @@ def timestep_limits(params: CaseParameters, time_step: float | None = None) -> T
         )
     if params.has("bonds"):
         limits.append(_bond_limit(params, d_min, m_min, steps))
+    if params.has("contacts/cohesionModel") and params.get("contacts/cohesionModel") == "paste":
+        limits.append(_film_limit(params, d_min))
     return TimestepCheck(time_step=dt, limits=tuple(limits), max_impact_speed=speed)
 
 
