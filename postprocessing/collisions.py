@@ -1,8 +1,10 @@
-"""Collision metrics from the DEM's contact events (kinds 1-3 of docs/formats.md).
+"""Collision metrics from the DEM's contact events (kinds 1-3 and 11-13 of docs/formats.md).
 
 A collision is one event: the onset of a new contact, recorded exactly by the DEM (not
 sampled from dumps), with its contact point, normal impact speed, peak normal force and
-duration.
+duration. A coat-only encounter (kinds 11-13) is one in which the cohesion model acted
+(a bond, or the paste within its film) while the bodies never touched: it exchanges
+momentum without being a collision, and is counted apart.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from numpy.typing import NDArray
 from postprocessing.events import FLAG_OPEN_AT_END, EventStream
 
 CONTACT_KINDS = ("particleParticle", "particleNozzleWall", "particleSprayedWall")
+COAT_KINDS = ("coatOnlyParticleParticle", "coatOnlyNozzleWall", "coatOnlySprayedWall")
 
 # Peak-force histogram: logarithmic bins, this many per decade.
 FORCE_BINS_PER_DECADE = 5
@@ -52,6 +55,10 @@ class CollisionMetrics:
         Logarithmic peak-force bins [N].
     force_histogram : dict of str to ndarray
         Events per force bin.
+    coat_counts, coat_near_wall_counts : dict of str to int, or None
+        Coat-only encounters of each kind (COAT_KINDS), whole run and with the point of
+        onset (middle of the gap; on the wall for walls) within d_w of the wall; None when
+        the stream does not declare these kinds (a DEM before they were recorded).
     """
 
     counts: dict[str, int]
@@ -64,6 +71,8 @@ class CollisionMetrics:
     peak_force: dict[str, ForceStatistics]
     force_edges: NDArray[np.float64]
     force_histogram: dict[str, NDArray[np.int64]]
+    coat_counts: dict[str, int] | None = None
+    coat_near_wall_counts: dict[str, int] | None = None
 
 
 def collision_metrics(
@@ -74,7 +83,8 @@ def collision_metrics(
 ) -> CollisionMetrics:
     """Count collisions by kind, near the wall and over time; peak-force distributions.
 
-    Kinds: particle-particle (1), particle-nozzle wall (2), particle-sprayed wall (3).
+    Kinds: particle-particle (1), particle-nozzle wall (2), particle-sprayed wall (3);
+    apart, the coat-only encounters (11-13: the cohesion acted, the bodies did not touch).
     An event is near the wall when its contact point at onset has x >= L_w - d_w
     (d_w = 0.1 m by default: seed 001 Fig. 14). The wall-to-particle ratio is the number
     of particle-sprayed-wall events near the wall divided by the number of
@@ -113,6 +123,13 @@ def collision_metrics(
     ratio = near["particleSprayedWall"] / denominator if denominator else None
     force_edges = _force_edges(np.concatenate(list(peaks.values())))
     histogram = {kind: np.histogram(f, bins=force_edges)[0] for kind, f in peaks.items()}
+    coat, coat_near = None, None
+    if all(events.declares(kind) for kind in COAT_KINDS):
+        coat, coat_near = {}, {}
+        for kind in COAT_KINDS:
+            rec = events.of_kind(kind)
+            coat[kind] = int(rec.size)
+            coat_near[kind] = int(np.count_nonzero(rec["x"] >= wall_distance - near_wall_distance))
     return CollisionMetrics(
         counts=counts,
         near_wall_counts=near,
@@ -124,6 +141,8 @@ def collision_metrics(
         peak_force=forces,
         force_edges=force_edges,
         force_histogram=histogram,
+        coat_counts=coat,
+        coat_near_wall_counts=coat_near,
     )
 
 

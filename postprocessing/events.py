@@ -34,6 +34,9 @@ DOCUMENTED_KINDS = {
     "rebounded": 8,
     "leftDomain": 9,
     "reboundPlaneCrossing": 10,
+    "coatOnlyParticleParticle": 11,
+    "coatOnlyNozzleWall": 12,
+    "coatOnlySprayedWall": 13,
 }
 
 # Fields the post-processing uses; a header without them is refused.

@@ -99,6 +99,12 @@ def test_tension_force_and_breakage(tmp_path: Path) -> None:
     assert tau == 0.0
     # Broken: no load afterwards, and no new bond while the contact spheres still overlap.
     assert columns["f_hold[1]"][steps > step].tolist() == [0.0] * int((steps > step).sum())
+    # The spheres never touched: one bond-only encounter (kind 11) from formation to the
+    # step before breakage, its peak force the bond's at breakage (float32).
+    (coat,) = records[records["kind"] == KIND["coatOnlyParticleParticle"]]
+    assert (coat["idI"], coat["idJ"], coat["flags"]) == (1, 2, 0)
+    assert coat["value3"] == pytest.approx((step - 1) * DT, abs=1.5 * DT)
+    assert coat["value2"] == pytest.approx(BOND["normalStrength"] * AREA, rel=1e-3)
     assert "not located in any whitelist" not in log
 
 
@@ -148,7 +154,14 @@ def test_np2_same_breakage_as_serial(tmp_path: Path, vx: float, vy: float, stren
     )
     assert breakage(parallel_records) == breakage(serial_records)
     assert parallel["f_hold[1]"].tolist() == serial["f_hold[1]"].tolist()
-    assert len(parallel_records) == len(serial_records) == 2
+    # bond formed, bond broken, and the bond-only encounter (the spheres never touched),
+    # each written once
+    assert len(parallel_records) == len(serial_records) == 3
+    coat = [
+        r[r["kind"] == KIND["coatOnlyParticleParticle"]] for r in (serial_records, parallel_records)
+    ]
+    assert len(coat[0]) == len(coat[1]) == 1
+    assert coat[0].tolist() == coat[1].tolist()
 
 
 def test_cantilever_against_euler_bernoulli(tmp_path: Path) -> None:

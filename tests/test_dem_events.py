@@ -18,6 +18,7 @@ This module also holds the small readers the other DEM test modules use.
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import meshio
@@ -38,6 +39,9 @@ KIND = {
     "rebounded": 8,
     "leftDomain": 9,
     "reboundPlaneCrossing": 10,
+    "coatOnlyParticleParticle": 11,
+    "coatOnlyNozzleWall": 12,
+    "coatOnlySprayedWall": 13,
 }
 FLAG_OPEN = 1
 
@@ -155,6 +159,9 @@ EXPECTED = {
     "rebounded": 1,  # A
     "leftDomain": 1,  # H
     "reboundPlaneCrossing": 2,  # A at 0.01 and 0.02
+    "coatOnlyParticleParticle": 0,  # no cohesion model
+    "coatOnlyNozzleWall": 0,
+    "coatOnlySprayedWall": 0,
 }
 
 
@@ -238,3 +245,39 @@ def test_deposit_arrival_and_bond_events(tmp_path: Path) -> None:
     (second,) = arrived[arrived["idI"] == 2]
     assert second["time"] == pytest.approx(0.034 / 0.5, abs=2e-5)
     assert second["time"] == pair_bond["time"]
+
+
+def test_coat_only_encounters(tmp_path: Path) -> None:
+    """in.coatEncounters: the paste acts without the bodies touching (kinds 11 and 13),
+    and a film encounter that ends in a contact is no coat-only one.
+
+    Durations from the geometry (the film acts while the gap is below h_f = 0.25 mm; the
+    1e-5 Pa s film bends the paths by < 1 nm): the pass at 8.1 mm between centres lasts
+    2 sqrt(8.25^2 - 8.1^2) mm / (1 m/s) = 3.13 ms; the slide with its centre 4.1 mm from
+    the 20 mm wide wall lasts (20 + 2 sqrt(4.25^2 - 4.1^2)) mm / (1 m/s) = 22.24 ms (it
+    leaves the film 1.12 mm beyond each edge). Tolerance: a step of 1 us plus the
+    half-step path by which the film is reached early (|v_n| dt / 2), 0.1 %.
+    """
+    wall = tmp_path / "sprayedWall.stl"
+    write_plane(wall, [0.02, -0.01, -0.01], [0, 0, 0.04], [0, 0.02, 0], 2, 2)
+    variables = {"sprayedWallFile": wall, "eventsPrefix": tmp_path / "events" / "events",
+                 "nSteps": 30000}  # fmt: skip
+    log = liggghts("in.coatEncounters", variables, tmp_path)
+    _, records = read_events(tmp_path / "events")
+    got = counts(records)
+    expected = {"coatOnlyParticleParticle": 1, "coatOnlySprayedWall": 1, "particleSprayedWall": 1,
+                "firstSprayedWallContact": 1, "arrived": 1}  # fmt: skip
+    assert {k: v for k, v in got.items() if v} == expected
+    (pair,) = records[records["kind"] == KIND["coatOnlyParticleParticle"]]
+    assert (pair["idI"], pair["idJ"], pair["flags"]) == (1, 2, 0)
+    assert pair["value3"] == pytest.approx(2 * math.sqrt(8.25**2 - 8.1**2) * 1e-3, rel=1e-3)
+    assert pair["x"] == pytest.approx(0.00405, abs=2e-5)  # middle of the gap at onset, ...
+    assert pair["y"] == pytest.approx(-0.0008, abs=1e-4)  # ... half-way to id 2's centre
+    (slide,) = records[records["kind"] == KIND["coatOnlySprayedWall"]]
+    assert (slide["idI"], slide["idJ"], slide["flags"]) == (3, -1, 0)
+    slide_time = (20 + 2 * math.sqrt(4.25**2 - 4.1**2)) * 1e-3
+    assert slide["value3"] == pytest.approx(slide_time, rel=1e-3)
+    assert slide["x"] == pytest.approx(0.02, rel=1e-6)  # on the wall
+    (touch,) = records[records["kind"] == KIND["particleSprayedWall"]]
+    assert touch["idI"] == 4
+    assert "not located in any whitelist" not in log

@@ -1,4 +1,4 @@
-"""Collision counts from a known event file (kinds 1-3 of docs/formats.md)."""
+"""Collision counts from a known event file (kinds 1-3 and 11-13 of docs/formats.md)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import pytest
 from test_postprocessing_formats import write_events
 
 from postprocessing.collisions import collision_metrics
-from postprocessing.events import find_event_files, read_events
+from postprocessing.events import DOCUMENTED_KINDS, find_event_files, read_events
 
 WALL = 1.2
 
@@ -52,10 +52,15 @@ def test_known_event_file_gives_known_counts(tmp_path) -> None:
                 "value2": 0.02,
             }
         )
-    # Events of other kinds do not count as collisions.
+    # Events of other kinds do not count as collisions; coat-only encounters (the paste or
+    # a bond acted, the bodies did not touch) are counted apart: 2 pairs (one near the
+    # wall), 1 on the sprayed wall.
     rows += [
         {"kind": "bondFormed", "idI": 1, "time": 0.3, "x": 1.19},
         {"kind": "arrived", "idI": 1, "time": 0.3, "x": 1.19},
+        {"kind": "coatOnlyParticleParticle", "idI": 5, "idJ": 6, "time": 0.4, "x": 1.15},
+        {"kind": "coatOnlyParticleParticle", "idI": 7, "idJ": 8, "time": 0.4, "x": 0.6},
+        {"kind": "coatOnlySprayedWall", "idI": 9, "time": 0.5, "x": WALL},
     ]
     # Two ranks, records split between them.
     write_events(tmp_path, rows[::2], rank=0, n_ranks=2)
@@ -79,6 +84,27 @@ def test_known_event_file_gives_known_counts(tmp_path) -> None:
     assert pp.max == pytest.approx(1e-2) and pp.median == pytest.approx(5.5e-3)
     assert m.force_histogram["particleSprayedWall"].sum() == 78
     assert m.force_histogram["particleParticle"].sum() == 10
+    assert m.coat_counts == {
+        "coatOnlyParticleParticle": 2,
+        "coatOnlyNozzleWall": 0,
+        "coatOnlySprayedWall": 1,
+    }
+    assert m.coat_near_wall_counts == {
+        "coatOnlyParticleParticle": 1,
+        "coatOnlyNozzleWall": 0,
+        "coatOnlySprayedWall": 1,
+    }
+
+
+def test_stream_without_coat_kinds_has_no_coat_counts(tmp_path) -> None:
+    """A stream written before kinds 11-13 existed: no coat counts (not zeros)."""
+    old_kinds = {name: k for name, k in DOCUMENTED_KINDS.items() if k <= 10}
+    write_events(
+        tmp_path, [{"kind": "particleSprayedWall", "time": 0.1, "x": WALL}], kinds=old_kinds
+    )
+    events = read_events(find_event_files(tmp_path), progress=False)
+    m = collision_metrics(events, WALL, 0.1, np.array([0.0, 1.0]))
+    assert m.coat_counts is None and m.coat_near_wall_counts is None
 
 
 def test_no_particle_collisions_near_the_wall_gives_no_ratio(tmp_path) -> None:

@@ -38,6 +38,8 @@ def collisions_section(run: RunData, out: Path) -> Section:
         "openAtEnd": metrics.open_at_end,
         "wallToParticleRatio": metrics.wall_to_particle_ratio,
         "peakForce": {kind: vars(stats) for kind, stats in metrics.peak_force.items()},
+        "coatOnlyCounts": metrics.coat_counts,
+        "coatOnlyNearWallCounts": metrics.coat_near_wall_counts,
     }
     for kind in CONTACT_KINDS:
         section.rows.append(
@@ -53,6 +55,21 @@ def collisions_section(run: RunData, out: Path) -> Section:
                 f"{fmt(stats.median, 'N')} / {fmt(stats.p95, 'N')} / {fmt(stats.max, 'N')}",
             )
         )
+    if metrics.coat_counts is None:
+        section.notes.append(
+            "The event stream has no coat-only encounters (kinds 11-13): written by a DEM "
+            "before they were recorded; encounters in which only a bond or the paste acted "
+            "are not counted."
+        )
+    else:
+        for kind in metrics.coat_counts:
+            section.rows.append(
+                Row(
+                    f"{kind} encounters, bond or paste acting without body contact (whole run"
+                    f" / within {run.options.near_wall_distance:g} m of wall)",
+                    f"{metrics.coat_counts[kind]} / {metrics.coat_near_wall_counts[kind]}",
+                )
+            )
     section.rows.append(
         Row(
             f"wall-to-particle collision ratio near the wall, 0-{run.end_time:g} s",

@@ -93,7 +93,7 @@ namespace ContactModels
         CohesionModelBase(lmp, hsetup, cmb),
         isWall_(cmb->is_wall()),
         Sn_(NULL), St_(NULL), sigmaMax_(NULL), tauMax_(NULL), lambda_(NULL), zeta_(NULL), formation_(NULL),
-        offset_(NULL),
+        offset_(NULL), coatOffset_(-1),
         sprayedWallX_(0.0), bondingZone_(0.0),
         bondCount_(NULL),
         events_(NULL)
@@ -110,6 +110,15 @@ namespace ContactModels
             if (s == STATE) historyOffset_ = offset;
         }
         cmb->add_history_offset("bondState", historyOffset_);
+        // the bond's encounters are tracked where collisions are (surface model "events",
+        // constructed before this model): fix collision/events kinds 11-13
+        if (!isWall_ && cmb->get_history_offset("eventLastStep") >= 0)
+        {
+            typedef FixCollisionEvents FCE;
+            coatOffset_ = hsetup->add_history_value(FCE::coatSlotName(0), "0");
+            for (int s = 1; s < FCE::N_CONTACT_SLOTS; s++)
+                hsetup->add_history_value(FCE::coatSlotName(s), "0");
+        }
     }
 
     void registerSettings(Settings &) {}
@@ -152,6 +161,7 @@ namespace ContactModels
                               "cohesion bond in pair_style gran too, or define "
                               "'fix bondCount all property/atom bondCount vector no no no 0 0 -1'");
         events_ = static_cast<FixCollisionEvents *>(modify->find_fix_style("collision/events", 0));
+        if (events_ && coatOffset_ >= 0) events_->registerCoatPairHistory(coatOffset_);
 
         // bonded pairs must stay in the neighbour list (and their history must survive
         // re-neighbouring) up to breakage: the contact-sphere gap plus the pure-tension
@@ -192,7 +202,7 @@ namespace ContactModels
         c.omega_i = sidata.omega_i;
         c.omega_j = isWall_ ? NULL : sidata.omega_j;
         c.mesh = isWall_ ? sidata.fix_mesh : NULL;
-        step(c, &sidata.contact_history[historyOffset_], sidata.computeflag,
+        step(c, sidata.contact_history, sidata.computeflag,
              sidata.computeflag && sidata.shearupdate, i_forces, j_forces);
         markContact(sidata.contact_flags, sidata.contact_history[historyOffset_]);
     }
@@ -253,8 +263,8 @@ namespace ContactModels
             c.omega_j = atom->omega[c.j];
             c.mesh = NULL;
         }
-        const bool bonded = step(c, h, scdata.computeflag, scdata.computeflag && scdata.shearupdate,
-                                 i_forces, j_forces);
+        const bool bonded = step(c, scdata.contact_history, scdata.computeflag,
+                                 scdata.computeflag && scdata.shearupdate, i_forces, j_forces);
         if (bonded) scdata.has_force_update = true;
         markContact(scdata.contact_flags, h[BondHistory::STATE]);
     }
@@ -262,6 +272,7 @@ namespace ContactModels
   private:
     const bool isWall_;
     int historyOffset_;
+    int coatOffset_;                   // the bond's encounter slots (fix collision/events), -1: none
     double **Sn_, **St_, **sigmaMax_, **tauMax_, **lambda_, **zeta_, **formation_;
     double *offset_;
     double sprayedWallX_, bondingZone_;
@@ -298,10 +309,11 @@ namespace ContactModels
 
     // advance the bond of one contact by one step (if update) and apply its loads;
     // returns whether an intact bond acted
-    bool step(const Contact & c, double * h, bool computeflag, bool update_history,
+    bool step(const Contact & c, double * history, bool computeflag, bool update_history,
               ForceData & i_forces, ForceData & j_forces)
     {
         using namespace BondHistory;
+        double * const h = &history[historyOffset_];
         const int a = c.itype, b = c.jtype;
         const double RB = lambda_[a][b] * (c.j >= 0 ? std::min(c.radi, c.radj) : c.radi);
         const double A = M_PI * RB * RB;
@@ -379,6 +391,16 @@ namespace ContactModels
             vectorAddMultiple3D(j_forces.delta_torque, -c.crj, enCrossFt, j_forces.delta_torque);
         }
         if (computeflag) count(c);
+        if (events_ && update_history)
+        {
+            if (c.j < 0)
+            {
+                const int wall = events_->wallIndex(c.mesh);
+                if (wall >= 0) events_->coatWallStep(wall, c.i, c.en, c.r, motion.vn, vectorMag3D(F));
+            }
+            else if (coatOffset_ >= 0)
+                events_->coatPairStep(c.i, c.j, c.en, c.cri, motion.vn, vectorMag3D(F), &history[coatOffset_]);
+        }
         return true;
     }
 

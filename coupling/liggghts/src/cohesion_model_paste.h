@@ -37,8 +37,12 @@
     Both act only between types with pasteContact 1 and in the bonding
     region x >= sprayedWallX - bondingZone (the middle of the two centres, or
     the particle's centre for a wall), so the jet does not clump. The model
-    keeps no per-contact state: its only cost is the film range h_f added to
-    the contact distance (patch 0002) and a few operations per contact.
+    keeps no per-contact state of its own: its cost is the film range h_f
+    added to the contact distance (patch 0002) and a few operations per
+    contact. With surface model "events" (fix collision/events) it keeps the
+    state of each pair's coat encounter (the steps in which the paste acts,
+    7 history slots) and reports those in which the bodies did not touch
+    (kinds 11-13, docs/formats.md).
 
     Capture (docs/dem_models.md): a particle entering the film at normal speed
     v0 reaches contact at v1 (approach against c, helped by F_a), leaves
@@ -75,8 +79,10 @@ COHESION_MODEL(COHESION_PASTE,paste,41)
 #include "atom.h"
 #include "contact_models.h"
 #include "cohesion_model_base.h"
+#include "fix_collision_events.h"
 #include "fix_property_atom.h"
 #include "math_extra_liggghts.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "shotcrete_model_params.h"
 #include "update.h"
@@ -93,8 +99,18 @@ namespace ContactModels
         isWall_(cmb->is_wall()),
         contact_(NULL), viscosity_(NULL), yieldStress_(NULL), roughness_(NULL), range_(NULL),
         offset_(NULL), sprayedWallX_(0.0), bondingZone_(0.0), maxSpeed_(50.0), nTypes_(0),
-        bondCount_(NULL)
-    {}
+        coatOffset_(-1), bondCount_(NULL), events_(NULL)
+    {
+        // coat encounters are tracked where collisions are (surface model "events",
+        // constructed before this model)
+        if (!isWall_ && cmb->get_history_offset("eventLastStep") >= 0)
+        {
+            typedef FixCollisionEvents FCE;
+            coatOffset_ = hsetup->add_history_value(FCE::coatSlotName(0), "0");
+            for (int s = 1; s < FCE::N_CONTACT_SLOTS; s++)
+                hsetup->add_history_value(FCE::coatSlotName(s), "0");
+        }
+    }
 
     void registerSettings(Settings & settings)
     { settings.registerDoubleSetting("pasteMaxSpeed", maxSpeed_, 50.0); }
@@ -127,6 +143,8 @@ namespace ContactModels
         registry.connect("bondingZone", bondingZone_, caller);
         if (force->cg_active()) error->cg(FLERR, caller);
 
+        events_ = static_cast<FixCollisionEvents *>(modify->find_fix_style("collision/events", 0));
+        if (events_ && coatOffset_ >= 0) events_->registerCoatPairHistory(coatOffset_);
         bondCount_ = SHOTCRETE_PARAMS::findBondCount(lmp);
         if (!bondCount_)
             error->all(FLERR, "cohesion model paste in fix wall/gran needs fix property/atom bondCount: use "
@@ -180,8 +198,12 @@ namespace ContactModels
         const int j = isWall_ ? -1 : sidata.j;
         if (!inPasteRegion(sidata.i, j, sidata.en, sidata.r)) return;
         const double rEff = isWall_ ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
-        film(a, b, -sidata.deltan, sidata.vn, rEff, sidata.en, i_forces, j_forces);
+        const double gap = -sidata.deltan;
+        double Fn;
+        film(a, b, gap, sidata.vn, rEff, Fn);
+        apply(Fn, sidata.en, i_forces, j_forces);
         if (sidata.computeflag) SHOTCRETE_PARAMS::countLink(lmp, bondCount_, sidata.i, j);
+        encounter(sidata, j, gap, sidata.vn, sidata.en, sidata.r, Fn);
     }
 
     inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -189,6 +211,8 @@ namespace ContactModels
     // within the film range, not touching: adhesion and the film dashpot
     void surfacesClose(SurfacesCloseData & scdata, ForceData & i_forces, ForceData & j_forces)
     {
+        // set again below by the encounter if the paste acts
+        if (coatOffset_ >= 0 && scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
         const int a = scdata.itype, b = scdata.jtype;
         if (contact_[a][b] == 0.0) return;
         double en[3], r, gap, rEff;
@@ -217,10 +241,13 @@ namespace ContactModels
         double vrel[3];
         vectorSubtract3D(scdata.v_i, scdata.v_j, vrel);
         const double vn = vectorDot3D(vrel, en);
-        if (!film(a, b, gap, vn, rEff, en, i_forces, j_forces)) return;
+        double Fn;
+        if (!film(a, b, gap, vn, rEff, Fn)) return;
+        apply(Fn, en, i_forces, j_forces);
         scdata.has_force_update = true;
         if (scdata.computeflag && gap < range_[a][b])
             SHOTCRETE_PARAMS::countLink(lmp, bondCount_, scdata.i, j);
+        encounter(scdata, j, gap, vn, en, r, Fn);
     }
 
   private:
@@ -230,7 +257,28 @@ namespace ContactModels
     double sprayedWallX_, bondingZone_, maxSpeed_;
     int nTypes_;
     std::vector<double> dampingPerArea_, adhesionPerRadius_;   // c / R*^2, F_a / R*
+    int coatOffset_;                   // the coat encounter's history slots, -1: none
     FixPropertyAtom *bondCount_;
+    FixCollisionEvents *events_;
+
+    // a step in which the paste acted: the coat encounter of fix collision/events (its
+    // history is kept over re-neighbouring while the paste acts)
+    inline void encounter(SurfacesCloseData & data, int j, double gap, double vn, const double *en,
+                          double r, double Fn)
+    {
+        if (!events_ || !(data.computeflag && data.shearupdate)) return;
+        if (isWall_)
+        {
+            const int wall = events_->wallIndex(data.fix_mesh);
+            if (wall >= 0) events_->coatWallStep(wall, data.i, en, r, vn, fabs(Fn));
+        }
+        else if (coatOffset_ >= 0 && data.contact_history)
+        {
+            if (data.contact_flags) *data.contact_flags |= CONTACT_COHESION_MODEL;
+            events_->coatPairStep(data.i, j, en, data.radi + 0.5 * gap, vn, fabs(Fn),
+                                  &data.contact_history[coatOffset_]);
+        }
+    }
 
     inline double adhesion(int a, int b, double rEff) const
     { return adhesionPerRadius_[a * (nTypes_ + 1) + b] * rEff; }
@@ -247,12 +295,12 @@ namespace ContactModels
     static inline double inside(double lo, double hi, double from, double to)
     { return std::max(0.0, std::min(hi, to) - std::max(lo, from)); }
 
-    // The film forces at gap g (< 0: overlap) and normal velocity vn (dg/dt): the
+    // The film force Fn at gap g (< 0: overlap) and normal velocity vn (dg/dt): the
     // dashpot on the share of the step's path [g - |vn| dt/2, g + |vn| dt/2] inside
     // (0, h_f), the adhesion on its share below h_f. Returns whether any acted.
-    inline bool film(int a, int b, double g, double vn, double rEff, const double *en,
-                     ForceData & i_forces, ForceData & j_forces) const
+    inline bool film(int a, int b, double g, double vn, double rEff, double & Fn) const
     {
+        Fn = 0.0;
         const double h = range_[a][b];
         const double half = 0.5 * fabs(vn) * update->dt;
         double inFilm, belowRange;
@@ -268,7 +316,7 @@ namespace ContactModels
         }
         if (belowRange == 0.0) return false;
         const double damping = dampingPerArea_[a * (nTypes_ + 1) + b] * rEff * rEff;
-        apply(-inFilm * damping * vn - belowRange * adhesion(a, b, rEff), en, i_forces, j_forces);
+        Fn = -inFilm * damping * vn - belowRange * adhesion(a, b, rEff);
         return true;
     }
 

@@ -50,6 +50,8 @@ const size_t FLUSH_BYTES = 1 << 18;
 
 const char *const WALL_PROPERTY[FixCollisionEvents::N_WALLS] = {
     "collisionEventsNozzleWall", "collisionEventsSprayedWall"};
+const char *const COAT_WALL_PROPERTY[FixCollisionEvents::N_WALLS] = {
+    "collisionEventsCoatNozzleWall", "collisionEventsCoatSprayedWall"};
 
 inline int bits(const double *flags, int i) { return int(flags[i]); }
 
@@ -97,6 +99,14 @@ const char *FixCollisionEvents::contactSlotName(int slot)
     return names[slot];
 }
 
+const char *FixCollisionEvents::coatSlotName(int slot)
+{
+    static const char *const names[N_CONTACT_SLOTS] = {
+        "coatLastStep", "coatOnsetStep", "coatOnsetTime", "coatOnset0", "coatOnset1",
+        "coatOnset2", "coatOnset3"};
+    return names[slot];
+}
+
 /* ---------------------------------------------------------------------- */
 
 FixCollisionEvents::FixCollisionEvents(LAMMPS *lmp, int narg, char **arg) :
@@ -108,11 +118,13 @@ FixCollisionEvents::FixCollisionEvents(LAMMPS *lmp, int narg, char **arg) :
     bondingZone_(0.0),
     pair_(NULL),
     pairOffset_(-1),
+    coatPairOffset_(-1),
     flags_(NULL),
     bondCount_(NULL),
     needGhostFlags_(false)
 {
     wallState_[NOZZLE_WALL] = wallState_[SPRAYED_WALL] = NULL;
+    coatWallState_[NOZZLE_WALL] = coatWallState_[SPRAYED_WALL] = NULL;
     std::string prefix;
     int iarg = 3;
     while (iarg < narg)
@@ -190,22 +202,29 @@ void FixCollisionEvents::post_create()
 
     for (int w = 0; w < N_WALLS; w++)
     {
-        const std::string fixId = std::string(WALL_PROPERTY[w]) + "_";
-        std::vector<const char *> args;
-        args.push_back(fixId.c_str());
-        args.push_back("all");
-        args.push_back("property/atom");
-        args.push_back(WALL_PROPERTY[w]);
-        args.push_back("vector");
-        args.push_back("no");
-        args.push_back("no");
-        args.push_back("no");
-        for (int s = 0; s < N_CONTACT_SLOTS; s++) args.push_back("0");
-        if (!modify->find_fix_property(WALL_PROPERTY[w], "property/atom", "vector", N_CONTACT_SLOTS, 0, style, false))
-            modify->add_fix_property_atom(int(args.size()), const_cast<char **>(&args[0]), style);
-        wallState_[w] = static_cast<FixPropertyAtom *>(
-            modify->find_fix_property(WALL_PROPERTY[w], "property/atom", "vector", N_CONTACT_SLOTS, 0, style));
+        wallState_[w] = addWallState(WALL_PROPERTY[w]);
+        coatWallState_[w] = addWallState(COAT_WALL_PROPERTY[w]);
     }
+}
+
+// per particle, one wall: N_CONTACT_SLOTS values, migrating with the particle
+FixPropertyAtom *FixCollisionEvents::addWallState(const char *name)
+{
+    const std::string fixId = std::string(name) + "_";
+    std::vector<const char *> args;
+    args.push_back(fixId.c_str());
+    args.push_back("all");
+    args.push_back("property/atom");
+    args.push_back(name);
+    args.push_back("vector");
+    args.push_back("no");
+    args.push_back("no");
+    args.push_back("no");
+    for (int s = 0; s < N_CONTACT_SLOTS; s++) args.push_back("0");
+    if (!modify->find_fix_property(name, "property/atom", "vector", N_CONTACT_SLOTS, 0, style, false))
+        modify->add_fix_property_atom(int(args.size()), const_cast<char **>(&args[0]), style);
+    return static_cast<FixPropertyAtom *>(
+        modify->find_fix_property(name, "property/atom", "vector", N_CONTACT_SLOTS, 0, style));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -281,7 +300,9 @@ void FixCollisionEvents::openFile()
       << "\"kinds\": {\"1\": \"particleParticle\", \"2\": \"particleNozzleWall\", "
       << "\"3\": \"particleSprayedWall\", \"4\": \"bondFormed\", \"5\": \"bondBroken\", "
       << "\"6\": \"firstSprayedWallContact\", \"7\": \"arrived\", \"8\": \"rebounded\", "
-      << "\"9\": \"leftDomain\", \"10\": \"reboundPlaneCrossing\"}, "
+      << "\"9\": \"leftDomain\", \"10\": \"reboundPlaneCrossing\", "
+      << "\"11\": \"coatOnlyParticleParticle\", \"12\": \"coatOnlyNozzleWall\", "
+      << "\"13\": \"coatOnlySprayedWall\"}, "
       << "\"nozzleWall\": " << jsonList(wallMeshIds_[NOZZLE_WALL]) << ", "
       << "\"sprayedWall\": " << jsonList(wallMeshIds_[SPRAYED_WALL]) << ", \"reboundPlanes\": [";
     for (size_t k = 0; k < reboundPlanes_.size(); k++) h << (k ? ", " : "") << reboundPlanes_[k];
@@ -358,6 +379,20 @@ void FixCollisionEvents::pairRecord(int i, int j, const double *h, int flags, Re
     contactRecord(PARTICLE_PARTICLE, tag[I], tag[I == i ? j : i], 2.0 * atom->radius[I], h, flags, rec);
 }
 
+void FixCollisionEvents::coatPairRecord(int i, int j, const double *h, int flags, Record &rec) const
+{
+    const int *tag = atom->tag;
+    const int I = tag[i] < tag[j] ? i : j;
+    contactRecord(COAT_PARTICLE_PARTICLE, tag[I], tag[I == i ? j : i], 2.0 * atom->radius[I], h, flags, rec);
+}
+
+// whether a contact (its slots: contact) opened during the coat encounter (slots: coat)
+bool FixCollisionEvents::coatTouched(const double *coat, const double *contact) const
+{
+    const double onset = contact[ONSET_STEP];
+    return onset != 0.0 && onset >= coat[ONSET_STEP] && onset <= coat[LAST_STEP];
+}
+
 void FixCollisionEvents::particleEvent(int kind, int i, double value1)
 {
     Record rec;
@@ -417,6 +452,31 @@ void FixCollisionEvents::closeEndedPairsInPartners(double before, bool leaving)
             h[LAST_STEP] = 0.0;
         }
     }
+    if (coatPairOffset_ < 0) return;
+    for (int i = 0; i < nlocal; i++)
+    {
+        const bool iLeaving = leaving && (bits(flags, i) & LEFT_BIT);
+        for (int m = 0; m < history->n_partner(i); m++)
+        {
+            double *base = history->contacthistory(i, m);
+            double *h = base + coatPairOffset_;
+            if (h[LAST_STEP] == 0.0) continue;
+            const int partnerTag = history->partner(i, m);
+            bool gone = iLeaving;
+            if (leaving && !gone)
+            {
+                const int j = atom->map(partnerTag);
+                gone = j >= 0 && j < nlocal && (bits(flags, j) & LEFT_BIT);
+            }
+            if (h[LAST_STEP] >= before && !gone) continue;
+            if (tag[i] < partnerTag && !coatTouched(h, base + pairOffset_))
+            {
+                contactRecord(COAT_PARTICLE_PARTICLE, tag[i], partnerTag, 2.0 * atom->radius[i], h, 0, rec);
+                append(rec);
+            }
+            h[LAST_STEP] = 0.0;
+        }
+    }
 }
 
 void FixCollisionEvents::closeEndedPairsInList(double before)
@@ -432,15 +492,26 @@ void FixCollisionEvents::closeEndedPairsInList(double before)
         double *allhist = pair_->listgranhistory->firstdouble[i];
         for (int jj = 0; jj < list->numneigh[i]; jj++)
         {
-            double *h = &allhist[dnum * jj + pairOffset_];
-            if (h[LAST_STEP] == 0.0 || h[LAST_STEP] >= before) continue;
             const int j = jlist[jj] & NEIGHMASK;
-            if (recordsPair(i, j))
+            double *h = &allhist[dnum * jj + pairOffset_];
+            if (h[LAST_STEP] != 0.0 && h[LAST_STEP] < before)
             {
-                pairRecord(i, j, h, 0, rec);
+                if (recordsPair(i, j))
+                {
+                    pairRecord(i, j, h, 0, rec);
+                    append(rec);
+                }
+                h[LAST_STEP] = 0.0;
+            }
+            if (coatPairOffset_ < 0) continue;
+            double *c = &allhist[dnum * jj + coatPairOffset_];
+            if (c[LAST_STEP] == 0.0 || c[LAST_STEP] >= before) continue;
+            if (recordsPair(i, j) && !coatTouched(c, h))
+            {
+                coatPairRecord(i, j, c, 0, rec);
                 append(rec);
             }
-            h[LAST_STEP] = 0.0;
+            c[LAST_STEP] = 0.0;
         }
     }
 }
@@ -453,11 +524,24 @@ void FixCollisionEvents::closeEndedWallContacts(double before, bool leaving)
     for (int w = 0; w < N_WALLS; w++)
     {
         double **state = wallState_[w]->array_atom;
+        double **coat = coatWallState_[w]->array_atom;
         for (int i = 0; i < nlocal; i++)
         {
+            const bool gone = leaving && (bits(flags, i) & LEFT_BIT);
+            double *c = coat[i];
+            if (c[LAST_STEP] != 0.0 && (c[LAST_STEP] < before || gone))
+            {
+                if (!coatTouched(c, state[i]))
+                {
+                    contactRecord(w == NOZZLE_WALL ? COAT_NOZZLE_WALL : COAT_SPRAYED_WALL, atom->tag[i], -1,
+                                  2.0 * atom->radius[i], c, 0, rec);
+                    append(rec);
+                }
+                c[LAST_STEP] = 0.0;
+            }
             double *s = state[i];
             if (s[LAST_STEP] == 0.0) continue;
-            if (s[LAST_STEP] >= before && !(leaving && (bits(flags, i) & LEFT_BIT))) continue;
+            if (s[LAST_STEP] >= before && !gone) continue;
             contactRecord(w == NOZZLE_WALL ? PARTICLE_NOZZLE_WALL : PARTICLE_SPRAYED_WALL, atom->tag[i], -1,
                           2.0 * atom->radius[i], s, 0, rec);
             append(rec);
@@ -592,22 +676,41 @@ void FixCollisionEvents::writeTail()
             {
                 const double *h = &allhist[dnum * jj + pairOffset_];
                 const int j = jlist[jj] & NEIGHMASK;
-                if (h[LAST_STEP] == 0.0 || !recordsPair(i, j)) continue;
-                pairRecord(i, j, h, 1, rec);
-                append(rec);
+                if (!recordsPair(i, j)) continue;
+                if (h[LAST_STEP] != 0.0)
+                {
+                    pairRecord(i, j, h, 1, rec);
+                    append(rec);
+                }
+                if (coatPairOffset_ < 0) continue;
+                const double *c = &allhist[dnum * jj + coatPairOffset_];
+                if (c[LAST_STEP] != 0.0 && !coatTouched(c, h))
+                {
+                    coatPairRecord(i, j, c, 1, rec);
+                    append(rec);
+                }
             }
         }
     }
     for (int w = 0; w < N_WALLS; w++)
     {
         double **state = wallState_[w]->array_atom;
+        double **coat = coatWallState_[w]->array_atom;
         for (int i = 0; i < nlocal; i++)
+        {
             if (state[i][LAST_STEP] != 0.0)
             {
                 contactRecord(w == NOZZLE_WALL ? PARTICLE_NOZZLE_WALL : PARTICLE_SPRAYED_WALL,
                               atom->tag[i], -1, 2.0 * atom->radius[i], state[i], 1, rec);
                 append(rec);
             }
+            if (coat[i][LAST_STEP] != 0.0 && !coatTouched(coat[i], state[i]))
+            {
+                contactRecord(w == NOZZLE_WALL ? COAT_NOZZLE_WALL : COAT_SPRAYED_WALL,
+                              atom->tag[i], -1, 2.0 * atom->radius[i], coat[i], 1, rec);
+                append(rec);
+            }
+        }
     }
     const long committed = committed_;
     flushBuffer();
@@ -699,6 +802,52 @@ void FixCollisionEvents::wallOnset(int wall, int i, const double *en, double r, 
         }
         arrive(i);
     }
+}
+
+// first step of a coat encounter of a pair (the previous one, if not written yet, has
+// ended): the onset state as for a contact, in the encounter's own slots
+void FixCollisionEvents::coatPairOnset(int i, int j, const double *en, double cri, double vn, double *h)
+{
+    if (h[LAST_STEP] != 0.0 && recordsPair(i, j) && !coatTouched(h, h - coatPairOffset_ + pairOffset_))
+    {
+        Record rec;
+        coatPairRecord(i, j, h, 0, rec);
+        append(rec);
+    }
+    double **x = atom->x;
+    double **v = atom->v;
+    const double sign = atom->tag[i] < atom->tag[j] ? 1.0 : -1.0;  // v_I - v_J
+    h[ONSET_STEP] = double(update->ntimestep);
+    h[ONSET_TIME] = now();
+    for (int k = 0; k < 3; k++)
+    {
+        setPacked(h, X + k, x[i][k] - cri * en[k]);  // middle of the gap or overlap
+        setPacked(h, VX + k, sign * (v[i][k] - v[j][k]));
+    }
+    setPacked(h, VN, vn);
+    setPacked(h, PEAK_FN, -FLT_MAX);
+}
+
+void FixCollisionEvents::coatWallOnset(int wall, int i, const double *en, double r, double vn, double *s)
+{
+    if (s[LAST_STEP] != 0.0 && !coatTouched(s, wallState_[wall]->array_atom[i]))
+    {
+        Record rec;
+        contactRecord(wall == NOZZLE_WALL ? COAT_NOZZLE_WALL : COAT_SPRAYED_WALL, atom->tag[i], -1,
+                      2.0 * atom->radius[i], s, 0, rec);
+        append(rec);
+    }
+    double **x = atom->x;
+    double **v = atom->v;
+    s[ONSET_STEP] = double(update->ntimestep);
+    s[ONSET_TIME] = now();
+    for (int k = 0; k < 3; k++)
+    {
+        setPacked(s, X + k, x[i][k] - r * en[k]);  // on the wall
+        setPacked(s, VX + k, v[i][k]);
+    }
+    setPacked(s, VN, vn);
+    setPacked(s, PEAK_FN, -FLT_MAX);
 }
 
 /* ---------------------------------------------------------------------- */

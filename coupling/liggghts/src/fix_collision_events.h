@@ -18,6 +18,13 @@
     factor (setting maxSeparationSpeed).
     Bond events (4, 5) come from cohesion model "bond"; the rebound
     bookkeeping (6-10) is done here, per particle, by its owning rank.
+    Coat-only encounters (11-13) come from the cohesion models ("bond",
+    "paste"): an encounter is the span of steps in which the cohesion acts
+    on a pair or a particle and wall (an intact bond; the paste within its
+    film); it is written only if the bodies did not touch during it (no
+    contact of kinds 1-3 opened since the encounter's onset), with the same
+    state and record layout as a contact, kept in its own history slots
+    (pairs) or per particle and wall.
 
     Pairs shared by two ranks (newton off) are seen on both: the owner of
     the particle with the smaller id writes.
@@ -49,7 +56,8 @@ class FixCollisionEvents : public Fix {
   enum Kind {
     PARTICLE_PARTICLE = 1, PARTICLE_NOZZLE_WALL = 2, PARTICLE_SPRAYED_WALL = 3,
     BOND_FORMED = 4, BOND_BROKEN = 5, FIRST_SPRAYED_WALL_CONTACT = 6, ARRIVED = 7,
-    REBOUNDED = 8, LEFT_DOMAIN = 9, REBOUND_PLANE_CROSSING = 10
+    REBOUNDED = 8, LEFT_DOMAIN = 9, REBOUND_PLANE_CROSSING = 10,
+    COAT_PARTICLE_PARTICLE = 11, COAT_NOZZLE_WALL = 12, COAT_SPRAYED_WALL = 13
   };
   enum Wall { NOZZLE_WALL = 0, SPRAYED_WALL = 1, N_WALLS = 2 };
 
@@ -61,6 +69,7 @@ class FixCollisionEvents : public Fix {
   enum ContactSlot { LAST_STEP = 0, ONSET_STEP, ONSET_TIME, PACKED, N_CONTACT_SLOTS = PACKED + 4 };
   enum PackedValue { X = 0, Y, Z, VX, VY, VZ, VN, PEAK_FN, N_PACKED };
   static const char *contactSlotName(int slot);
+  static const char *coatSlotName(int slot);
 
   FixCollisionEvents(class LAMMPS *, int, char **);
   ~FixCollisionEvents();
@@ -103,6 +112,29 @@ class FixCollisionEvents : public Fix {
   void bondFormed(int i, int j, int wall, const double *point);
   void bondBroken(int i, int j, const double *point, double sigma, double tau, double age);
 
+  // --- cohesion models "bond" and "paste" (update passes only): one step in which the
+  // cohesion acts; cri: centre of i to the middle of the gap or overlap, Fn: the
+  // magnitude of the cohesion's normal force, hist: the encounter's N_CONTACT_SLOTS
+  void registerCoatPairHistory(int offset) { coatPairOffset_ = offset; }
+  inline void coatPairStep(int i, int j, const double *en, double cri, double vn, double Fn, double *hist)
+  {
+    const double step = double(update->ntimestep);
+    if (hist[LAST_STEP] == 0.0 || hist[LAST_STEP] != step - 1.0) coatPairOnset(i, j, en, cri, vn, hist);
+    hist[LAST_STEP] = step;
+    contactPeak(Fn, hist);
+  }
+  inline void coatWallStep(int wall, int i, const double *en, double r, double vn, double Fn)
+  {
+    double *state = coatWallState_[wall]->array_atom[i];
+    const double step = double(update->ntimestep);
+    if (state[LAST_STEP] != step)
+    {
+      if (state[LAST_STEP] == 0.0 || state[LAST_STEP] != step - 1.0) coatWallOnset(wall, i, en, r, vn, state);
+      state[LAST_STEP] = step;
+    }
+    contactPeak(Fn, state);
+  }
+
  private:
   struct Record {
     int kind, flags, idI, idJ;
@@ -123,11 +155,14 @@ class FixCollisionEvents : public Fix {
 
   class PairGran *pair_;
   int pairOffset_;                   // -1: pair style has no surface model "events"
+  int coatPairOffset_;               // -1: pair style keeps no coat encounters
   class FixPropertyAtom *flags_;     // per particle: bits of the rebound bookkeeping
   FixPropertyAtom *wallState_[N_WALLS]; // per particle and wall: N_CONTACT_SLOTS
+  FixPropertyAtom *coatWallState_[N_WALLS]; // the same for coat-only encounters
   class FixPropertyAtom *bondCount_;
   bool needGhostFlags_;
 
+  FixPropertyAtom *addWallState(const char *name);
   void openFile();
   void append(const Record &rec);
   void flushBuffer();
@@ -150,6 +185,10 @@ class FixCollisionEvents : public Fix {
   void contactRecord(int kind, int idI, int idJ, double diameterI, const double *state, int flags,
                      Record &rec) const;
   void pairRecord(int i, int j, const double *hist, int flags, Record &rec) const;
+  void coatPairRecord(int i, int j, const double *hist, int flags, Record &rec) const;
+  bool coatTouched(const double *coat, const double *contact) const;
+  void coatPairOnset(int i, int j, const double *en, double cri, double vn, double *hist);
+  void coatWallOnset(int wall, int i, const double *en, double r, double vn, double *state);
   void particleEvent(int kind, int i, double value1 = 0.0);
   void appendBondRecord(int kind, int i, int j, const double *point, double value1, double value2,
                         double value3);
