@@ -27,7 +27,7 @@ if TYPE_CHECKING:
         SpeedProfile,
         SteadyJet,
     )
-    from postprocessing.rebound import ArrivalsRebounds, ReboundMetrics
+    from postprocessing.rebound import ArrivalsRebounds, FirstImpacts, ReboundMetrics
 
 PAPER_STYLE = {"color": "black", "marker": "*", "markersize": 11, "linestyle": "none"}
 
@@ -360,6 +360,34 @@ def speed_vs_size(
         xlabel="diameter [mm]",
         ylabel="peak of mean |v| along x [m/s]",
         title="Particle speed vs size",
+    )
+    _legend(ax, 8)
+    _save(fig, path)
+
+
+def impact_speed_vs_size(
+    impacts: FirstImpacts,
+    capture: tuple[Sequence[float], Sequence[float]] | None,
+    path: Path,
+) -> None:
+    """First sprayed-wall impacts: normal speed at contact against diameter, stuck or
+    rebounded, with the contact law's capture curve (the speed below which it stays)."""
+    fig, axes = _figure()
+    ax = axes[0]
+    rng = np.random.default_rng(0)  # spread the five size columns a little, for legibility
+    jitter = impacts.diameter * 1e3 + rng.uniform(-0.25, 0.25, impacts.diameter.size)
+    stuck = ~impacts.rebounded
+    ax.scatter(jitter[stuck], impacts.normal_speed[stuck], s=8, c="tab:green",
+               label=f"stuck ({int(stuck.sum())})")  # fmt: skip
+    ax.scatter(jitter[~stuck], impacts.normal_speed[~stuck], s=8, c="tab:red", marker="x",
+               label=f"rebounded ({int((~stuck).sum())})")  # fmt: skip
+    if capture is not None:
+        diameters, speeds = capture
+        ax.plot(np.asarray(diameters) * 1e3, speeds, "k-", label="capture speed of the law")
+    ax.set(
+        xlabel="particle diameter [mm]",
+        ylabel="normal speed at contact [m/s]",
+        title="First impacts on the sprayed wall",
     )
     _legend(ax, 8)
     _save(fig, path)

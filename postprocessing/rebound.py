@@ -319,3 +319,52 @@ def rebound_metrics(
         time_edges=time_edges,
         cumulative_ratio=cumulative,
     )
+
+
+@dataclass(frozen=True)
+class FirstImpacts:
+    """Each particle's first contact with the sprayed wall, and whether it rebounded.
+
+    Attributes
+    ----------
+    ids, time, diameter : ndarray
+        One entry per particle that touched the sprayed wall.
+    normal_speed : ndarray
+        Normal approach speed at the onset of the contact [m/s] (``value1`` of its first
+        kind 3 event: with the paste, after the film's approach, before the contact).
+    rebounded : ndarray of bool
+        The particle has a ``rebounded`` event (kind 8) after that impact.
+    """
+
+    ids: NDArray[np.int64]
+    time: NDArray[np.float64]
+    diameter: NDArray[np.float64]
+    normal_speed: NDArray[np.float64]
+    rebounded: NDArray[np.bool_]
+
+
+def first_wall_impacts(events: EventStream) -> FirstImpacts:
+    """First sprayed-wall impact of every particle (kind 3), marked rebounded or stuck.
+
+    A particle's first impact is its earliest ``particleSprayedWall`` event; it counts as
+    rebounded when the particle has a ``rebounded`` event (kind 8, SPEC section 6) later
+    than that impact, otherwise as stuck (it may still be in the deposit, or have been
+    knocked off after the run's end). A particle that stuck at its first impact and was
+    knocked off later by another counts as rebounded.
+    """
+    first = _first_per_particle(events.of_kind("particleSprayedWall"))
+    rebounds = _first_per_particle(events.of_kind("rebounded"))
+    rebound_time = dict(zip(rebounds["idI"].tolist(), rebounds["time"].tolist(), strict=True))
+    ids = first["idI"].astype(np.int64)
+    time = first["time"].astype(np.float64)
+    rebounded = np.array(
+        [rebound_time.get(int(i), -np.inf) >= t for i, t in zip(ids, time, strict=True)],
+        dtype=bool,
+    )
+    return FirstImpacts(
+        ids=ids,
+        time=time,
+        diameter=first["diameterI"].astype(np.float64),
+        normal_speed=first["value1"].astype(np.float64),
+        rebounded=rebounded,
+    )

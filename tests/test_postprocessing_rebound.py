@@ -13,6 +13,7 @@ from test_postprocessing_formats import write_events, write_snapshot
 
 from postprocessing.events import DOCUMENTED_KINDS, find_event_files, read_events
 from postprocessing.rebound import (
+    first_wall_impacts,
     from_contacts_and_snapshots,
     from_events,
     has_rebound_events,
@@ -147,3 +148,26 @@ def test_rebound_ratio_fallback_from_contacts_and_snapshots(tmp_path) -> None:
     near, far = record.crossings
     assert sorted(near.ids.tolist()) == [1, 2] and set(near.speed.tolist()) == {5.0}
     assert sorted(far.ids.tolist()) == [1, 2]
+
+
+def test_first_wall_impacts_marked_stuck_or_rebounded(tmp_path) -> None:
+    """Each particle's earliest sprayed-wall contact (kind 3), with its normal speed;
+    rebounded iff it has a rebounded event (kind 8) after it. Particle 1 hits twice (the
+    first at 9 m/s counts), rebounds; 2 sticks; 3 rebounded before touching the wall (a
+    deposit impact) and then sticks on the wall: stuck."""
+    rows = [
+        {"kind": "particleSprayedWall", "idI": 1, "time": 0.10, "value1": 9.0, "diameterI": 0.004},
+        {"kind": "particleSprayedWall", "idI": 1, "time": 0.20, "value1": 2.0, "diameterI": 0.004},
+        {"kind": "particleSprayedWall", "idI": 2, "time": 0.11, "value1": 5.0, "diameterI": 0.012},
+        {"kind": "particleSprayedWall", "idI": 3, "time": 0.30, "value1": 1.0, "diameterI": 0.008},
+        {"kind": "rebounded", "idI": 1, "time": 0.12},
+        {"kind": "rebounded", "idI": 3, "time": 0.25},
+        {"kind": "particleParticle", "idI": 4, "idJ": 5, "time": 0.1, "value1": 3.0},
+    ]
+    write_events(tmp_path, rows)
+    impacts = first_wall_impacts(read_events(find_event_files(tmp_path), progress=False))
+    order = np.argsort(impacts.ids)
+    assert impacts.ids[order].tolist() == [1, 2, 3]
+    assert impacts.normal_speed[order].tolist() == [9.0, 5.0, 1.0]
+    assert impacts.diameter[order] == pytest.approx([0.004, 0.012, 0.008])
+    assert impacts.rebounded[order].tolist() == [True, False, False]

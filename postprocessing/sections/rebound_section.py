@@ -1,14 +1,18 @@
-"""The rebound section: rebound ratio by mass and rebound speeds."""
+"""The rebound section: rebound ratio by mass, rebound speeds, first wall impacts against
+the contact law's capture speed."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
+from casesetup.errors import ParameterError
+from casesetup.paste import PasteLaw, paste_law
 
 from postprocessing import figures
 from postprocessing.rebound import (
     REBOUND_PLANES,
+    first_wall_impacts,
     from_contacts_and_snapshots,
     from_events,
     rebound_metrics,
@@ -140,4 +144,83 @@ def rebound_section(run: RunData, out: Path) -> Section:
             f"{', '.join(f'{d:g}' for d in REBOUND_PLANES)} m from the wall",
         ),
     ]
+    _first_impacts(run, section, out)
     return section
+
+
+def _capture_law(run: RunData) -> tuple[PasteLaw | None, str]:
+    """The paste law of the run (casesetup.paste), or the reason there is none."""
+    params = run.parameters
+    if params is None or not params.has("contacts/cohesionModel"):
+        return None, "the run's parameters name no contacts/cohesionModel"
+    model = params.get("contacts/cohesionModel")
+    if model != "paste":
+        return None, f"contacts/cohesionModel is {model}: no closed-form capture speed"
+    try:
+        return paste_law(params), ""
+    except ParameterError as exc:
+        return None, str(exc)
+
+
+def _first_impacts(run: RunData, section: Section, out: Path) -> None:
+    """First sprayed-wall impacts against the contact law's capture speed."""
+    impacts = first_wall_impacts(run.events)
+    scene = run.scene
+    law, why = _capture_law(run)
+    capture = None
+    if law is not None:
+        sizes = np.linspace(min(scene.diameters), max(scene.diameters), 41)
+        capture = (sizes, [law.contact_capture_speed("wall", d) for d in sizes])
+    by_size = []
+    for d in scene.diameters:
+        pick = np.isclose(impacts.diameter, d, rtol=1e-3)
+        n = int(pick.sum())
+        speeds = impacts.normal_speed[pick]
+        by_size.append(
+            {
+                "diameter": d,
+                "firstImpacts": n,
+                "stuck": int((~impacts.rebounded[pick]).sum()),
+                "medianNormalSpeed": to_float(np.median(speeds)) if n else None,
+                "captureSpeedAtContact": law.contact_capture_speed("wall", d) if law else None,
+                "belowCaptureSpeed": int((speeds <= law.contact_capture_speed("wall", d)).sum())
+                if law
+                else None,
+            }
+        )
+    section.metrics["firstWallImpacts"] = {
+        "count": int(impacts.ids.size),
+        "stuck": int((~impacts.rebounded).sum()),
+        "bySize": by_size,
+    }
+    for entry in by_size:
+        section.rows.append(
+            Row(
+                f"first wall impacts, {entry['diameter'] * 1e3:g} mm: stuck / all, median "
+                "normal speed at contact (law's capture speed)",
+                f"{entry['stuck']} / {entry['firstImpacts']}, "
+                f"{fmt(entry['medianNormalSpeed'], 'm/s')} "
+                f"({fmt(entry['captureSpeedAtContact'], 'm/s')})",
+            )
+        )
+    write_csv(
+        out / "first_wall_impacts.csv",
+        ["id", "time_s", "diameter_m", "normal_speed_m_s", "rebounded"],
+        impacts.ids,
+        impacts.time,
+        impacts.diameter,
+        impacts.normal_speed,
+        impacts.rebounded.astype(int),
+    )
+    section.tables.append("first_wall_impacts.csv")
+    figures.impact_speed_vs_size(impacts, capture, out / "impact_speed_vs_size.png")
+    section.figures.append(
+        (
+            "impact_speed_vs_size.png",
+            "First impacts on the sprayed wall: normal speed at contact against size, stuck "
+            "or rebounded, with the paste's capture speed at contact (v*/e: docs/dem_models.md)",
+        )
+    )
+    section.definitions.append(("first wall impacts", definition(first_wall_impacts)))
+    if law is None:
+        section.notes.append(f"No capture curve: {why}.")

@@ -58,11 +58,25 @@ class PasteLaw:
         )
         return mass, damping, ct.paste_adhesion(self.yield_stress, r_eff, layer)
 
+    def restitution(self, target: str) -> float:
+        """The plain contact's restitution on the target."""
+        return self.restitution_wall if target == "wall" else self.restitution_particle
+
     def capture_speed(self, target: str, diameter: float, other: float | None = None) -> float:
-        """Largest normal arrival speed at which the particle stays [m/s]."""
+        """Largest normal arrival speed (at the film's edge) at which it stays [m/s]."""
         mass, damping, adhesion = self.contact(target, diameter, other)
-        e = self.restitution_wall if target == "wall" else self.restitution_particle
+        e = self.restitution(target)
         return ct.paste_sticking_speed(mass, damping, adhesion, self.film_range, e)
+
+    def contact_capture_speed(
+        self, target: str, diameter: float, other: float | None = None
+    ) -> float:
+        """Largest normal speed at the onset of body contact at which it stays [m/s]:
+        v* / e, v* the escape speed of the film (what a collision event records as its
+        normal impact speed is this contact speed, after the film's approach)."""
+        mass, damping, adhesion = self.contact(target, diameter, other)
+        escape = ct.paste_escape_speed(mass, damping, adhesion, self.film_range)
+        return escape / self.restitution(target)
 
 
 def paste_law(params: CaseParameters) -> PasteLaw:
