@@ -28,6 +28,19 @@ def _parser() -> argparse.ArgumentParser:
         help="times [s] of the particle renders (nearest snapshot)",
     )
     report.add_argument("--no-renders", action="store_true", help="skip the pyvista renders")
+    report.add_argument(
+        "--window",
+        type=float,
+        nargs=2,
+        metavar=("T0", "T1"),
+        help="analysis window [s] of the steady metrics (default: the steady jet detected)",
+    )
+    report.add_argument(
+        "--fidelity",
+        type=Path,
+        metavar="FIDELITY_JSON",
+        help="study result for the fidelity section (default: RUN_DIR/studies/*/fidelity.json)",
+    )
     compare = commands.add_parser("compare", help="put several runs side by side")
     compare.add_argument("run_dirs", type=Path, nargs="+")
     compare.add_argument("-o", "--output", type=Path, required=True, help="output directory")
@@ -51,6 +64,8 @@ def main(argv: list[str] | None = None) -> int:
             options = ReportOptions(
                 render_times=tuple(args.times) if args.times else None,
                 renders=not args.no_renders,
+                window=tuple(args.window) if args.window else None,
+                fidelity=args.fidelity,
             )
             print(build_report(args.run_dir, options).summary())
         else:

@@ -39,3 +39,7 @@ class MissingInputError(PostprocessingError):
 
 class CorruptInputError(PostprocessingError):
     """A file exists but cannot be read completely (truncated, malformed, inconsistent)."""
+
+
+class WindowError(PostprocessingError):
+    """The requested analysis window (``--window T0 T1``) does not fit the run."""

@@ -197,32 +197,33 @@ def centroid_line(line: CentroidLine, wall_distance: float, path: Path) -> None:
 
 
 def diffusion_cdf(angles: Mapping[str, DiffusionAngle], path: Path) -> None:
-    """Cumulative distribution of velocity-direction angles, with 95 % and seed 001's angles."""
-    fig, axes = _figure()
-    ax = axes[0]
-    for i, (name, result) in enumerate(angles.items()):
-        if result.count == 0:
-            continue
-        theta = np.sort(np.degrees(result.angles))
-        cdf = np.arange(1, theta.size + 1) / theta.size
-        (curve,) = ax.plot(
-            theta, cdf, label=f"{name}: half-angle {np.degrees(result.half_angle):.1f} deg"
+    """CDFs of velocity-direction angles (3-D and on XY), with 95 % and seed 001's angles."""
+    fig, axes = _figure(2)
+    for ax, projected in zip(axes, (False, True), strict=True):
+        for i, (name, result) in enumerate(angles.items()):
+            values = result.angles_xy if projected else result.angles
+            half = result.half_angle_xy if projected else result.half_angle
+            if values.size == 0 or half is None:
+                continue
+            theta = np.sort(np.degrees(values))
+            cdf = np.arange(1, theta.size + 1) / theta.size
+            (curve,) = ax.plot(theta, cdf, label=f"{name}: half-angle {np.degrees(half):.1f} deg")
+            ref = PAPER[f"particles.diffusionAngle.{name}"]
+            ax.axvline(
+                np.degrees(ref.value),
+                color=curve.get_color(),
+                ls=":",
+                label=f"paper: {name} {np.degrees(ref.value):g} deg (half or full?)",
+            )
+            ax.plot([np.degrees(half)], [0.95], "o", color=f"C{i}")
+        ax.axhline(0.95, color="grey", lw=1)
+        population = next(iter(angles.values())).population if angles else ""
+        ax.set(
+            xlabel="angle to the nozzle axis [deg]",
+            ylabel=f"fraction of directions ({population})",
+            title="Projected on XY" if projected else "3-D",
         )
-        ref = PAPER[f"particles.diffusionAngle.{name}"]
-        ax.axvline(
-            np.degrees(ref.value),
-            color=curve.get_color(),
-            ls=":",
-            label=f"paper: {name} {np.degrees(ref.value):g} deg (half or full?)",
-        )
-        ax.plot([np.degrees(result.half_angle)], [0.95], "o", color=f"C{i}")
-    ax.axhline(0.95, color="grey", lw=1)
-    ax.set(
-        xlabel="angle to the nozzle axis [deg]",
-        ylabel="fraction of free-jet particles",
-        title="Diffusion of velocity directions",
-    )
-    _legend(ax, 8)
+        _legend(ax, 8)
     _save(fig, path)
 
 

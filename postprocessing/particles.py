@@ -1,23 +1,50 @@
 """Particle metrics from the snapshots: speeds by size class, steady jet, spread, deflection.
 
 Coordinates follow SPEC section 1: the nozzle axis is the x axis, the exit plane x = 0,
-the sprayed wall the plane x = L_w, gravity along -y. "The free jet" is where these
-metrics look at the jet itself, away from the nozzle and from the wall (`FreeJet`).
+the sprayed wall the plane x = L_w, gravity along -y. The jet's own metrics (diffusion
+angles, speed profile, centroid, steady jet) look at a *population* of particles: the
+particles on their first flight (`FirstFlight`, from the DEM's exact arrival events), or,
+for a run without an event stream, the free jet moving towards the wall (`FreeJet`),
+which cannot tell a rebounding particle turned back by the air from the jet.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
+from postprocessing.events import EventStream
 from postprocessing.sizes import classify, in_group
 from postprocessing.snapshots import ParticleSnapshot
 
 # Share of velocity directions inside the diffusion cone (SPEC section 6).
 DIRECTION_FRACTION = 0.95
+
+# Event kinds that end a particle's first flight, in order of preference
+# (docs/formats.md): 7 = first contact with the sprayed wall or a deposited particle;
+# 6 = first contact with the sprayed wall (streams without kind 7).
+ARRIVAL_KINDS = ("arrived", "firstSprayedWallContact")
+
+
+class JetPopulation(Protocol):
+    """Which particles of a snapshot are the jet (`FirstFlight` or `FreeJet`)."""
+
+    wall_distance: float
+    near_wall_distance: float
+
+    @property
+    def end(self) -> float: ...
+
+    @property
+    def name(self) -> str: ...
+
+    def mask(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]: ...
+
+    def incoming(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]: ...
 
 
 @dataclass(frozen=True)
@@ -26,7 +53,9 @@ class FreeJet:
 
     ``d_w`` is the near-wall distance (0.1 m by default, the zone of seed 001 Figs. 11
     and 14). Particles inside the nozzle (x <= 0), in the near-wall zone, and particles
-    flying back from the wall (v_x <= 0) are not part of it.
+    flying back from the wall (v_x <= 0) are not part of it. A rebounding particle that
+    the air has turned back towards the wall (v_x > 0 again) *is* part of it: this is the
+    population of runs without an event stream only; `FirstFlight` is the jet.
 
     Attributes
     ----------
@@ -44,10 +73,125 @@ class FreeJet:
         """x where the free jet ends, L_w - d_w [m]."""
         return self.wall_distance - self.near_wall_distance
 
+    @property
+    def name(self) -> str:
+        """The population's name in ``metrics.json``."""
+        return "freeJet"
+
     def mask(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
         """Which particles of ``snapshot`` are in the free jet."""
         x = snapshot.position[:, 0]
         return (x > 0.0) & (x < self.end) & (snapshot.velocity[:, 0] > 0.0)
+
+    def incoming(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
+        """Particles anywhere (nozzle included) moving towards the wall, v_x > 0."""
+        return snapshot.velocity[:, 0] > 0.0
+
+
+@dataclass(frozen=True)
+class FirstFlight:
+    """Particles on their first flight: not yet arrived at the wall or the deposit.
+
+    Particle i (LIGGGHTS tag) arrives at t_a(i), the time of its first event of the
+    first kind the stream declares of: ``arrived`` (kind 7: first contact with the
+    sprayed wall or with a deposited particle) and ``firstSprayedWallContact`` (kind 6,
+    for streams without kind 7). The DEM records these at the exact step, not from
+    snapshots. At snapshot time t, particle i is
+
+    - *incoming* when it has not arrived by t: no arrival event, or t_a(i) > t (it may
+      be in the nozzle or anywhere before the wall, whatever its direction);
+    - *on its first flight in the jet* (`mask`) when it is incoming and
+      0 < x < L_w - d_w: between the nozzle exit and the near-wall zone of depth d_w
+      (0.1 m by default), where the wall's stagnation flow turns particles sideways
+      before they touch it.
+
+    A rebounding particle, even one the air has turned back towards the wall, has
+    arrived and is never part of the first flight (SPEC section 6). A first-flight
+    particle knocked backwards (v_x <= 0) by a collision is still part of it.
+
+    Attributes
+    ----------
+    wall_distance : float
+        L_w [m].
+    near_wall_distance : float
+        d_w [m].
+    arrival_ids : ndarray
+        Tags of the particles that arrived, sorted.
+    arrival_times : ndarray
+        Their arrival times t_a [s], in the same order.
+    source : str
+        The event kind used (``arrived`` or ``firstSprayedWallContact``).
+    """
+
+    wall_distance: float
+    near_wall_distance: float
+    arrival_ids: NDArray[np.int64]
+    arrival_times: NDArray[np.float64]
+    source: str
+
+    @property
+    def end(self) -> float:
+        """x where the first-flight zone ends, L_w - d_w [m]."""
+        return self.wall_distance - self.near_wall_distance
+
+    @property
+    def name(self) -> str:
+        """The population's name in ``metrics.json``."""
+        return "firstFlight"
+
+    def arrived(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
+        """Which particles of ``snapshot`` have arrived by its time (t_a <= t)."""
+        ids = snapshot.ids.astype(np.int64)
+        if self.arrival_ids.size == 0 or ids.size == 0:
+            return np.zeros(ids.size, dtype=bool)
+        pos = np.clip(np.searchsorted(self.arrival_ids, ids), 0, self.arrival_ids.size - 1)
+        known = self.arrival_ids[pos] == ids
+        return known & (self.arrival_times[pos] <= snapshot.time)
+
+    def incoming(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
+        """Particles that have not arrived by the snapshot's time (anywhere)."""
+        return ~self.arrived(snapshot)
+
+    def mask(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
+        """Particles on their first flight between the exit and the near-wall zone."""
+        x = snapshot.position[:, 0]
+        return self.incoming(snapshot) & (x > 0.0) & (x < self.end)
+
+
+def first_flight(
+    events: EventStream, wall_distance: float, near_wall_distance: float
+) -> FirstFlight | None:
+    """The `FirstFlight` of a run from its event stream; None if no arrival kind is declared.
+
+    Parameters
+    ----------
+    events : EventStream
+    wall_distance : float
+        L_w [m].
+    near_wall_distance : float
+        d_w [m].
+
+    Returns
+    -------
+    FirstFlight or None
+    """
+    kind = next((k for k in ARRIVAL_KINDS if events.declares(k)), None)
+    if kind is None:
+        return None
+    records = events.of_kind(kind)
+    ids = records["idI"].astype(np.int64)
+    times = records["time"].astype(np.float64)
+    order = np.lexsort((times, ids))  # by id, then time: the first of each id is its arrival
+    ids, times = ids[order], times[order]
+    first = np.ones(ids.size, dtype=bool)
+    first[1:] = ids[1:] != ids[:-1]
+    return FirstFlight(
+        wall_distance=wall_distance,
+        near_wall_distance=near_wall_distance,
+        arrival_ids=ids[first],
+        arrival_times=times[first],
+        source=kind,
+    )
 
 
 @dataclass(frozen=True)
@@ -115,25 +259,28 @@ class SpeedProfile:
 def speed_profile(
     snapshots: Sequence[ParticleSnapshot],
     classes: Sequence[float],
-    wall_distance: float,
+    population: JetPopulation,
     bin_width: float,
 ) -> SpeedProfile:
     """Mean and peak particle speed per size class versus distance x along the jet.
 
-    Particles moving towards the wall (v_x > 0) are pooled over ``snapshots`` and binned
-    in x, in bins of width w from floor(x_min / w) w (inside the nozzle) to the wall
-    x = L_w. In bin b, mean_k = (1/N_kb) sum |v_i| and peak_k = max |v_i| over the N_kb
-    particles of class k (NaN where N_kb = 0). Particles flying back from the wall
-    (v_x <= 0) are left out so that the profile is the incoming jet's (seed 001 Fig. 10).
+    The incoming particles of ``population`` (`FirstFlight.incoming`: not yet arrived at
+    the wall or the deposit, wherever they are; or, without events, `FreeJet.incoming`:
+    v_x > 0) are pooled over ``snapshots`` and binned in x, in bins of width w from
+    floor(x_min / w) w (inside the nozzle) to the wall x = L_w. In bin b,
+    mean_k = (1/N_kb) sum |v_i| and peak_k = max |v_i| over the N_kb particles of class k
+    (NaN where N_kb = 0): the incoming jet's profile (seed 001 Fig. 10). The largest bin
+    mean of class k is the class's headline speed, the peak of the mean speed (the
+    paper's "peak velocity"); the peak_k are extremes of single particles.
 
     Parameters
     ----------
     snapshots : sequence of ParticleSnapshot
-        The snapshots pooled (the report uses those of the steady jet).
+        The snapshots pooled (the report uses those of its analysis window).
     classes : sequence of float
         Class diameters [m].
-    wall_distance : float
-        L_w [m].
+    population : FirstFlight or FreeJet
+        Which particles count; its ``wall_distance`` is L_w [m].
     bin_width : float
         w [m].
 
@@ -143,13 +290,16 @@ def speed_profile(
     """
     x, speed, cls = [], [], []
     for snap in snapshots:
-        moving = snap.velocity[:, 0] > 0.0
+        moving = population.incoming(snap)
         x.append(snap.position[moving, 0])
         speed.append(snap.speed[moving])
         cls.append(classify(snap.diameter[moving], classes))
     x_all = np.concatenate(x) if x else np.empty(0)
     speed_all = np.concatenate(speed) if speed else np.empty(0)
     cls_all = np.concatenate(cls) if cls else np.empty(0, dtype=np.int64)
+    wall_distance = population.wall_distance
+    inside = x_all < wall_distance
+    x_all, speed_all, cls_all = x_all[inside], speed_all[inside], cls_all[inside]
     start = np.floor(min(x_all.min(initial=0.0), 0.0) / bin_width) * bin_width
     n_bins = max(1, int(np.ceil((wall_distance - start) / bin_width - 1e-9)))
     edges = start + bin_width * np.arange(n_bins + 1)
@@ -177,8 +327,8 @@ class SteadyJet:
     time : float or None
         t_s [s]; None when the run never became steady by the criterion.
     times, count, mean_speed : ndarray
-        The snapshot times, the number of free-jet particles N(t) and their mean speed
-        U(t) (NaN when N = 0).
+        The snapshot times, the number of jet particles N(t) and their mean speed U(t)
+        (NaN when N = 0).
     """
 
     time: float | None
@@ -193,13 +343,16 @@ STEADY_TREND = 0.05
 STEADY_MIN_SNAPSHOTS = 3
 
 
-def time_to_steady_jet(snapshots: Sequence[ParticleSnapshot], free_jet: FreeJet) -> SteadyJet:
-    """Time from which the free jet holds a steady number of particles at a steady speed.
+def time_to_steady_jet(
+    snapshots: Sequence[ParticleSnapshot], population: JetPopulation
+) -> SteadyJet:
+    """Time from which the jet holds a steady number of particles at a steady speed.
 
-    Two signals are taken at each snapshot time t: N(t), the number of particles in the
-    free jet (`FreeJet`), and U(t), their mean speed. The jet is steady from t_s, the
-    earliest snapshot time such that, over the tail of snapshots with t >= t_s (at least
-    3 of them), for both signals f with tail mean f_m:
+    Two signals are taken at each snapshot time t: N(t), the number of particles of the
+    jet population (`FirstFlight.mask`: on their first flight between the exit and the
+    near-wall zone; without events `FreeJet.mask`), and U(t), their mean speed. The jet
+    is steady from t_s, the earliest snapshot time such that, over the tail of snapshots
+    with t >= t_s (at least 3 of them), for both signals f with tail mean f_m:
 
     - every value is within 10 % of f_m: max |f - f_m| <= 0.10 f_m, and
     - the least-squares trend over the tail changes f by at most 5 % of f_m:
@@ -212,7 +365,7 @@ def time_to_steady_jet(snapshots: Sequence[ParticleSnapshot], free_jet: FreeJet)
     Parameters
     ----------
     snapshots : sequence of ParticleSnapshot
-    free_jet : FreeJet
+    population : FirstFlight or FreeJet
 
     Returns
     -------
@@ -222,7 +375,7 @@ def time_to_steady_jet(snapshots: Sequence[ParticleSnapshot], free_jet: FreeJet)
     count = np.zeros(len(snapshots), dtype=np.int64)
     mean_speed = np.full(len(snapshots), np.nan)
     for j, snap in enumerate(snapshots):
-        mask = free_jet.mask(snap)
+        mask = population.mask(snap)
         count[j] = int(mask.sum())
         if count[j]:
             mean_speed[j] = snap.speed[mask].mean()
@@ -249,64 +402,105 @@ def _steady(t: NDArray[np.float64], f: NDArray[np.float64]) -> bool:
 
 @dataclass(frozen=True)
 class DiffusionAngle:
-    """The diffusion cone of one group of size classes.
+    """The diffusion cone of one group of size classes, in 3-D and projected on XY.
 
     Attributes
     ----------
-    half_angle : float or None
-        [rad]; None without particles.
-    full_angle : float or None
-        2 * half_angle [rad].
+    half_angle, full_angle : float or None
+        3-D: the 95 % half-angle and twice it [rad]; None without particles.
+    half_angle_xy, full_angle_xy : float or None
+        The same of the directions projected on the XY plane [rad].
     count : int
-        Velocity directions the angle was taken from.
-    angles : ndarray
-        Their angles theta_i to the nozzle axis [rad].
+        Velocity directions the 3-D angle was taken from.
+    count_xy : int
+        Those with a projection on XY (v_x, v_y) != 0.
+    backward : int
+        Directions with v_x <= 0 (first-flight particles knocked back by collisions).
+    angles, angles_xy : ndarray
+        theta_i and psi_i [rad].
+    population : str
+        ``firstFlight`` or ``freeJet`` (`FirstFlight` or `FreeJet`).
     """
 
     half_angle: float | None
     full_angle: float | None
+    half_angle_xy: float | None
+    full_angle_xy: float | None
     count: int
+    count_xy: int
+    backward: int
     angles: NDArray[np.float64]
+    angles_xy: NDArray[np.float64]
+    population: str
+
+
+def _cone_half_angle(theta: NDArray[np.float64]) -> float | None:
+    if theta.size == 0:
+        return None
+    return float(np.quantile(theta, DIRECTION_FRACTION, method="inverted_cdf"))
 
 
 def diffusion_angle(
     snapshots: Sequence[ParticleSnapshot],
     group: Sequence[float],
-    free_jet: FreeJet,
+    population: JetPopulation,
 ) -> DiffusionAngle:
     """Half-angle of the cone about the jet axis holding 95 % of the velocity directions.
 
-    For each particle i of the group's size classes (small: 4 and 6 mm, large: 10 and
-    12 mm) in the free jet (`FreeJet`: 0 < x < L_w - d_w, v_x > 0) in each of
-    ``snapshots`` (pooled; the report uses the steady-jet snapshots), the angle between
-    its velocity and the nozzle axis +x is theta_i = arccos(v_x / |v|). The half-angle is
-    the smallest theta such that at least 95 % of the theta_i are <= theta (the
-    inverted-CDF 0.95 quantile); the full angle is twice it. The axis is the fixed nozzle
-    axis, so gravity's turning of the jet adds to the angle (about atan(g t / v): 3 deg
-    for 0.1 s of flight at 20 m/s).
+    The directions are those of the particles of the group's size classes (small: 4 and
+    6 mm, large: 10 and 12 mm) on their first flight (`FirstFlight.mask`: between the
+    exit and the near-wall zone, not yet arrived at the wall or the deposit; without an
+    event stream `FreeJet.mask`, labelled so), pooled over ``snapshots`` (the report's
+    analysis window). For particle i with velocity v:
+
+    - 3-D: theta_i = arccos(v_x / |v|), the angle between v and the nozzle axis +x,
+      in [0, pi];
+    - XY projection (the paper's side views): psi_i = atan2(|v_y|, v_x), the angle
+      between (v_x, v_y) and +x, in [0, pi]; a particle with v_x = v_y = 0 has no
+      projected direction and is left out of it.
+
+    The half-angle is the smallest angle a such that at least 95 % of the angles are
+    <= a (the inverted-CDF 0.95 quantile); the full angle is 2 a. The axis is the fixed
+    nozzle axis, so gravity's turning of the jet adds to the angle (about atan(g t / v):
+    3 deg for 0.1 s of flight at 20 m/s), in the XY projection entirely. Seed 001 does
+    not say whether its 12 and 7 deg are half or full angles, or 3-D or projected: all
+    four are reported.
 
     Parameters
     ----------
     snapshots : sequence of ParticleSnapshot
     group : sequence of float
         Class diameters of the group [m].
-    free_jet : FreeJet
+    population : FirstFlight or FreeJet
 
     Returns
     -------
     DiffusionAngle
     """
-    angles = []
+    angles, angles_xy, backward = [], [], 0
     for snap in snapshots:
-        sel = free_jet.mask(snap) & in_group(snap.diameter, group)
-        v = snap.velocity[sel]
-        angles.append(np.arccos(np.clip(v[:, 0] / np.linalg.norm(v, axis=1), -1.0, 1.0)))
+        sel = population.mask(snap) & in_group(snap.diameter, group)
+        v = snap.velocity[sel].astype(np.float64)
+        speed = np.linalg.norm(v, axis=1)
+        moving = speed > 0.0
+        angles.append(np.arccos(np.clip(v[moving, 0] / speed[moving], -1.0, 1.0)))
+        planar = np.hypot(v[:, 0], v[:, 1]) > 0.0
+        angles_xy.append(np.arctan2(np.abs(v[planar, 1]), v[planar, 0]))
+        backward += int(np.count_nonzero(v[:, 0] <= 0.0))
     theta = np.concatenate(angles) if angles else np.empty(0)
-    if theta.size == 0:
-        return DiffusionAngle(half_angle=None, full_angle=None, count=0, angles=theta)
-    half = float(np.quantile(theta, DIRECTION_FRACTION, method="inverted_cdf"))
+    psi = np.concatenate(angles_xy) if angles_xy else np.empty(0)
+    half, half_xy = _cone_half_angle(theta), _cone_half_angle(psi)
     return DiffusionAngle(
-        half_angle=half, full_angle=2.0 * half, count=int(theta.size), angles=theta
+        half_angle=half,
+        full_angle=None if half is None else 2.0 * half,
+        half_angle_xy=half_xy,
+        full_angle_xy=None if half_xy is None else 2.0 * half_xy,
+        count=int(theta.size),
+        count_xy=int(psi.size),
+        backward=backward,
+        angles=theta,
+        angles_xy=psi,
+        population=population.name,
     )
 
 
@@ -319,7 +513,7 @@ class CentroidLine:
     edges : ndarray
         x bin edges [m].
     y, z : ndarray
-        Mean y and z of the free-jet particles in each bin [m] (NaN where empty).
+        Mean y and z of the jet particles in each bin [m] (NaN where empty).
     count : ndarray
         Particles per bin.
     fit : ndarray or None
@@ -342,21 +536,22 @@ class CentroidLine:
 
 
 def jet_centroid(
-    snapshots: Sequence[ParticleSnapshot], free_jet: FreeJet, bin_width: float
+    snapshots: Sequence[ParticleSnapshot], population: JetPopulation, bin_width: float
 ) -> CentroidLine:
-    """Centroid line of the free jet and its deflection in -y at the wall.
+    """Centroid line of the jet and its deflection in -y at the wall.
 
-    Free-jet particles (`FreeJet`) of all sizes are pooled over ``snapshots`` and binned
-    in x (width w from x = 0 to L_w - d_w). The centroid of bin b is the mean (y, z) of
-    its particles. A parabola y_c(x) = c2 x^2 + c1 x + c0 (the shape of a ballistic
-    drop) is fitted to the bin centroids by least squares weighted by the particles per
-    bin, and the deflection is -y_c(L_w): the drop of the jet's centre line, extrapolated
-    over the last d_w to the wall, below the nozzle axis (y = 0). Needs 3 non-empty bins.
+    Jet particles of all sizes (`FirstFlight.mask`, without events `FreeJet.mask`) are
+    pooled over ``snapshots`` and binned in x (width w from x = 0 to L_w - d_w). The
+    centroid of bin b is the mean (y, z) of its particles. A parabola
+    y_c(x) = c2 x^2 + c1 x + c0 (the shape of a ballistic drop) is fitted to the bin
+    centroids by least squares weighted by the particles per bin, and the deflection is
+    -y_c(L_w): the drop of the jet's centre line, extrapolated over the last d_w to the
+    wall, below the nozzle axis (y = 0). Needs 3 non-empty bins.
 
     Parameters
     ----------
     snapshots : sequence of ParticleSnapshot
-    free_jet : FreeJet
+    population : FirstFlight or FreeJet
     bin_width : float
         w [m].
 
@@ -364,11 +559,11 @@ def jet_centroid(
     -------
     CentroidLine
     """
-    n_bins = max(1, int(np.ceil(free_jet.end / bin_width - 1e-9)))
+    n_bins = max(1, int(np.ceil(population.end / bin_width - 1e-9)))
     edges = np.linspace(0.0, n_bins * bin_width, n_bins + 1)
     sums = np.zeros((3, n_bins))
     for snap in snapshots:
-        sel = free_jet.mask(snap)
+        sel = population.mask(snap)
         pos = snap.position[sel]
         b = np.clip(np.searchsorted(edges, pos[:, 0], side="right") - 1, 0, n_bins - 1)
         sums[0] += np.bincount(b, minlength=n_bins)
@@ -384,5 +579,5 @@ def jet_centroid(
     deflection = None
     if filled.sum() >= 3:
         fit = np.polyfit(centres[filled], y[filled], 2, w=np.sqrt(count[filled]))
-        deflection = float(-np.polyval(fit, free_jet.wall_distance))
+        deflection = float(-np.polyval(fit, population.wall_distance))
     return CentroidLine(edges=edges, y=y, z=z, count=count, fit=fit, deflection=deflection)

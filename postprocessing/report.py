@@ -90,11 +90,13 @@ def build_report(run_dir: str | Path, options: ReportOptions | None = None) -> R
     Raises
     ------
     postprocessing.PostprocessingError
-        The directory holds no run, or an input file is missing or corrupt (the message
-        names it). Nothing under ``report/`` is changed then.
+        The directory holds no run, an input file is missing or corrupt, or the
+        requested window does not fit the run (the message names it). Nothing under
+        ``report/`` is changed then.
     """
     start = time.perf_counter()
     run = RunData(run_dir, options or ReportOptions())
+    _ = run.window  # a --window the run cannot fill is refused before any output
     scratch = Path(tempfile.mkdtemp(prefix=".report.tmp-", dir=run.path))
     try:
         sections: list[Section] = []
@@ -151,6 +153,7 @@ def _metrics(
         "skipped": skipped,
         "warnings": warnings,
         "options": vars(run.options),
+        "window": run.window.to_dict(),
         "paper": {key: vars(ref) for key, ref in PAPER.items()},
     }
     for section in sections:

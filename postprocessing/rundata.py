@@ -12,6 +12,13 @@ from casesetup import CaseParameters, ParameterError, load_parameters
 
 from postprocessing.errors import RunDirectoryError
 from postprocessing.events import EventStream, find_event_files, read_events
+from postprocessing.particles import (
+    FreeJet,
+    JetPopulation,
+    SteadyJet,
+    first_flight,
+    time_to_steady_jet,
+)
 from postprocessing.rebound import (
     ArrivalsRebounds,
     from_contacts_and_snapshots,
@@ -21,6 +28,7 @@ from postprocessing.rebound import (
 from postprocessing.runinfo import RunInfo, run_info
 from postprocessing.scene import Scene, scene_from_parameters
 from postprocessing.snapshots import ParticleSnapshot, find_snapshots, read_snapshots
+from postprocessing.window import AnalysisWindow, check_window, resolve_window
 
 _TIME_NAME = re.compile(r"^[0-9.eE+-]+$")
 
@@ -49,6 +57,12 @@ class ReportOptions:
         Make the pyvista renders (the slowest part of a small report).
     progress : bool, default: True
         Progress bars on a terminal.
+    window : (float, float) or None
+        The analysis window [T0, T1] of the steady metrics [s] (`postprocessing.window`);
+        None: the steady part the report detects.
+    fidelity : Path or None
+        A study result ``fidelity.json`` (``python -m studies``) for the fidelity
+        section; None: ``RUN_DIR/studies/*/fidelity.json`` if there is one.
     """
 
     near_wall_distance: float = 0.1
@@ -57,6 +71,8 @@ class ReportOptions:
     render_times: tuple[float, ...] | None = None
     renders: bool = True
     progress: bool = True
+    window: tuple[float, float] | None = None
+    fidelity: Path | None = None
 
 
 class RunData:
@@ -159,6 +175,40 @@ class RunData:
         if self.events is not None and self.events.records.size:
             times.append(float(self.events.records["time"].max()))
         return max(times)
+
+    @cached_property
+    def jet(self) -> JetPopulation | None:
+        """The jet: `FirstFlight` from the events, else `FreeJet`; None without a scene."""
+        if self.scene is None:
+            return None
+        d_w = self.options.near_wall_distance
+        flight = None
+        if self.events is not None:
+            flight = first_flight(self.events, self.scene.wall_distance, d_w)
+        return flight or FreeJet(self.scene.wall_distance, d_w)
+
+    @cached_property
+    def steady_jet(self) -> SteadyJet | None:
+        """The steady-jet signals and t_s; None without snapshots or scene."""
+        if self.jet is None or not self.snapshot_paths:
+            return None
+        return time_to_steady_jet(self.snapshots, self.jet)
+
+    @cached_property
+    def window(self) -> AnalysisWindow:
+        """The analysis window: ``options.window`` (checked), else the steady jet, else all.
+
+        Raises
+        ------
+        WindowError
+            The requested window does not fit the run (`postprocessing.window.check_window`).
+        """
+        if self.options.window is not None:
+            check_window(self.options.window, self.end_time, self.path)
+        steady = self.steady_jet
+        return resolve_window(
+            self.options.window, None if steady is None else steady.time, self.end_time
+        )
 
     @cached_property
     def time_edges(self) -> np.ndarray:

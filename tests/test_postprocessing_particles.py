@@ -1,14 +1,21 @@
-"""Particle metrics on synthetic snapshots with known answers (written as real VTK files)."""
+"""Particle metrics on synthetic snapshots with known answers (written as real VTK files).
+
+Snapshots are written with VTK's legacy writer and event streams in the documented binary
+format (tests/test_postprocessing_formats.py), then read back by the post-processing's own
+readers, so the metrics see what a run would give them.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_postprocessing_formats import write_snapshot
+from test_postprocessing_formats import write_events, write_snapshot
 
+from postprocessing.events import find_event_files, read_events
 from postprocessing.particles import (
     FreeJet,
     diffusion_angle,
+    first_flight,
     jet_centroid,
     speed_history,
     speed_profile,
@@ -74,6 +81,97 @@ def test_cone_of_known_half_angle_gives_that_angle(tmp_path) -> None:
     assert large_result.half_angle == pytest.approx(beta, abs=1e-5)
 
 
+def test_first_flight_jet_through_a_rebound_cloud_gives_the_cone_angle(tmp_path) -> None:
+    # A jet cone of half-angle alpha (exactly 95 % of its directions within alpha), and a
+    # cloud of particles that have arrived at the wall and rebounded, in the same zone:
+    # half fly back (v_x < 0), half have been turned back towards the wall by the air
+    # (v_x > 0) at 25-80 deg to the axis. The DEM's `arrived` events (kind 7) say who
+    # has touched the wall. Some jet particles arrive only after the snapshot: they are
+    # still on their first flight at its time.
+    rng = np.random.default_rng(21)
+    alpha, t_snap, speed = np.radians(6.0), 0.5, 20.0
+    jet_theta = cone_population(alpha, 1900, 100, rng)
+    n_jet, n_back, n_turned = jet_theta.size, 600, 900
+    v_jet = speed * directions(jet_theta, rng)
+    back = directions(rng.uniform(np.radians(100), np.pi, n_back), rng) * 6.0
+    turned = directions(rng.uniform(np.radians(25), np.radians(80), n_turned), rng) * 8.0
+    vel = np.concatenate([v_jet, back, turned])
+    n = vel.shape[0]
+    x = rng.uniform(0.05, 1.05, n)
+    pos = np.column_stack([x, rng.normal(0, 0.02, n), rng.normal(0, 0.02, n)])
+    ids = np.arange(1, n + 1)
+    snap = read_snapshot(write_snapshot(tmp_path, 1, t_snap, pos, vel, 0.004, ids=ids))
+    rebounders = ids[n_jet:]
+    late = ids[:200]  # jet particles that will arrive after the snapshot
+    rows = [{"kind": "arrived", "idI": i, "time": t_snap - 0.05, "x": WALL} for i in rebounders]
+    rows += [{"kind": "arrived", "idI": i, "time": t_snap + 0.02, "x": WALL} for i in late]
+    # A second arrival-kind event of a rebounder later on: only the first one counts.
+    rows += [{"kind": "arrived", "idI": int(rebounders[0]), "time": t_snap + 0.1, "x": WALL}]
+    write_events(tmp_path / "events", sorted(rows, key=lambda r: r["time"]))
+    events = read_events(find_event_files(tmp_path / "events"), progress=False)
+
+    flight = first_flight(events, WALL, 0.1)
+    assert flight is not None and flight.source == "arrived"
+    result = diffusion_angle([snap], SMALL_PARTICLES, flight)
+    assert result.count == n_jet and result.population == "firstFlight"
+    # float32 velocities in the file: angles good to ~1e-6 rad.
+    assert result.half_angle == pytest.approx(alpha, abs=1e-5)
+    assert result.full_angle == pytest.approx(2 * alpha, abs=2e-5)
+
+    # The definition before first flight (free jet, v_x > 0) pools the turned-back
+    # rebounders with the jet: 900 of its 2900 directions lie at 25-80 deg, so its 95 %
+    # angle lies among them, far above the cone's.
+    pooled = diffusion_angle([snap], SMALL_PARTICLES, FREE_JET)
+    assert pooled.count == n_jet + n_turned
+    assert np.degrees(pooled.half_angle) > 60.0
+
+
+def test_first_flight_falls_back_to_first_wall_contact_events(tmp_path) -> None:
+    # A stream without kind 7 (arrived) but with kind 6 (first sprayed-wall contact).
+    kinds = {"particleSprayedWall": 3, "firstSprayedWallContact": 6}
+    write_events(
+        tmp_path,
+        [{"kind": 6, "idI": 5, "time": 0.2}, {"kind": 6, "idI": 3, "time": 0.1}],
+        kinds=kinds,
+    )
+    events = read_events(find_event_files(tmp_path), progress=False)
+    flight = first_flight(events, WALL, 0.1)
+    assert flight.source == "firstSprayedWallContact"
+    pos = np.column_stack([np.full(6, 0.5), np.zeros(6), np.zeros(6)])
+    vel = np.tile([10.0, 0.0, 0.0], (6, 1))
+    snap = read_snapshot(write_snapshot(tmp_path, 1, 0.15, pos, vel, 0.004))
+    # ids 1..6: 3 arrived at 0.1 (before 0.15), 5 arrives at 0.2 (after)
+    assert flight.mask(snap).tolist() == [True, True, False, True, True, True]
+    no_arrivals = read_events(
+        [write_events(tmp_path / "b", [], kinds={"particleParticle": 1})], progress=False
+    )
+    assert first_flight(no_arrivals, WALL, 0.1) is None
+
+
+def test_xy_projection_of_planar_fans(tmp_path) -> None:
+    # A fan of directions in the XY plane (v_z = 0) at signed angles up to +-alpha
+    # (95 % within alpha): projected and 3-D angles are the same, alpha. A fan in the XZ
+    # plane (v_y = 0): every projection on XY lies on the axis (0), the 3-D angle is alpha.
+    rng = np.random.default_rng(4)
+    alpha = np.radians(8.0)
+    theta = cone_population(alpha, 950, 50, rng)
+    sign = np.where(rng.random(theta.size) < 0.5, -1.0, 1.0)
+    fan = np.column_stack([np.cos(theta), sign * np.sin(theta), np.zeros(theta.size)])
+    vel = 12.0 * np.concatenate([fan, fan[:, [0, 2, 1]]])  # XY fan (small), XZ fan (large)
+    d = np.concatenate([np.full(theta.size, 0.006), np.full(theta.size, 0.012)])
+    x = rng.uniform(0.1, 1.0, d.size)
+    pos = np.column_stack([x, np.zeros_like(x), np.zeros_like(x)])
+    snap = read_snapshot(write_snapshot(tmp_path, 1, 0.3, pos, vel, d))
+    xy_fan = diffusion_angle([snap], SMALL_PARTICLES, FREE_JET)
+    xz_fan = diffusion_angle([snap], LARGE_PARTICLES, FREE_JET)
+    assert xy_fan.half_angle == pytest.approx(alpha, abs=1e-5)
+    assert xy_fan.half_angle_xy == pytest.approx(alpha, abs=1e-5)
+    assert xy_fan.full_angle_xy == pytest.approx(2 * alpha, abs=2e-5)
+    assert xz_fan.half_angle == pytest.approx(alpha, abs=1e-5)
+    assert xz_fan.half_angle_xy == pytest.approx(0.0, abs=1e-6)
+    assert xz_fan.count_xy == theta.size and xz_fan.backward == 0
+
+
 def test_uniform_cap_gives_its_95_percent_quantile(tmp_path) -> None:
     # Directions uniform on a spherical cap of half-angle a: cos(theta) is uniform on
     # [cos a, 1], so the 95 % half-angle is arccos(1 - 0.95 (1 - cos a)).
@@ -107,13 +205,30 @@ def test_speed_profile_bins_incoming_particles_along_x(tmp_path) -> None:
     v = np.array([[5, 0, 0], [10, 0, 0], [12, 0, 0], [16, 0, 0], [-30, 0, 0], [20, 0, 0]])
     pos = np.column_stack([x, np.zeros(6), np.zeros(6)])
     snap = read_snapshot(write_snapshot(tmp_path, 1, 0.2, pos, v, 0.004))
-    profile = speed_profile([snap], CLASSES, WALL, 0.1)
+    profile = speed_profile([snap], CLASSES, FREE_JET, 0.1)
     assert profile.edges[0] == pytest.approx(-0.1) and profile.edges[-1] == pytest.approx(WALL)
     mean = profile.mean[0]
     assert mean[0] == pytest.approx(5) and mean[1] == pytest.approx(10)
     assert mean[2] == pytest.approx(14) and profile.peak[0, 2] == pytest.approx(16)
     assert mean[6] == pytest.approx(20)  # the particle flying back (v_x < 0) is left out
     assert profile.count[0].sum() == 5
+
+
+def test_headline_speed_profile_leaves_out_arrived_particles(tmp_path) -> None:
+    # Two 4 mm particles in the bin 0.5-0.6 m: one incoming at 20 m/s, one that arrived
+    # before the snapshot and is carried towards the wall again at 4 m/s by the air, and
+    # one incoming particle knocked backwards (v_x < 0) at 10 m/s in bin 0.3-0.4 m.
+    pos = np.array([[0.55, 0, 0], [0.55, 0, 0], [0.35, 0, 0]])
+    vel = np.array([[20.0, 0, 0], [4.0, 0, 0], [-10.0, 0, 0]])
+    snap = read_snapshot(write_snapshot(tmp_path, 1, 0.4, pos, vel, 0.004))
+    write_events(tmp_path / "events", [{"kind": "arrived", "idI": 2, "time": 0.3}])
+    events = read_events(find_event_files(tmp_path / "events"), progress=False)
+    profile = speed_profile([snap], CLASSES, first_flight(events, WALL, 0.1), 0.1)
+    assert profile.mean[0, 5] == pytest.approx(20.0) and profile.count[0, 5] == 1
+    assert profile.mean[0, 3] == pytest.approx(10.0)
+    assert np.nanmax(profile.mean[0]) == pytest.approx(20.0)  # the headline speed
+    pooled = speed_profile([snap], CLASSES, FREE_JET, 0.1)  # v_x > 0: the rebounder counts
+    assert pooled.mean[0, 5] == pytest.approx(12.0) and np.isnan(pooled.mean[0, 3])
 
 
 def _jet_snapshot(tmp_path, step, t, n, speed):

@@ -29,6 +29,13 @@ def collisions_section(run: RunData, out: Path) -> Section:
     metrics = collision_metrics(
         events, run.scene.wall_distance, run.options.near_wall_distance, run.time_edges
     )
+    window = run.window
+    in_window = collision_metrics(
+        window.events(events),
+        run.scene.wall_distance,
+        run.options.near_wall_distance,
+        run.time_edges,
+    )
     section = Section("collisions", "Collisions")
     section.metrics = {
         "nearWallDistance": run.options.near_wall_distance,
@@ -38,6 +45,15 @@ def collisions_section(run: RunData, out: Path) -> Section:
         "openAtEnd": metrics.open_at_end,
         "wallToParticleRatio": metrics.wall_to_particle_ratio,
         "peakForce": {kind: vars(stats) for kind, stats in metrics.peak_force.items()},
+        "window": {
+            **window.to_dict(),
+            "counts": in_window.counts,
+            "nearWallCounts": in_window.near_wall_counts,
+            "nearWallRates": {
+                kind: n / window.duration for kind, n in in_window.near_wall_counts.items()
+            },
+            "wallToParticleRatio": in_window.wall_to_particle_ratio,
+        },
     }
     for kind in CONTACT_KINDS:
         section.rows.append(
@@ -60,7 +76,23 @@ def collisions_section(run: RunData, out: Path) -> Section:
             paper_text("collisions.wallToParticleRatio"),
         )
     )
-    section.definitions = [("collisions", definition(collision_metrics))]
+    near = in_window.near_wall_counts
+    section.rows.append(
+        Row(
+            f"within {run.options.near_wall_distance:g} m of the wall in the analysis window "
+            f"({window.describe()}): particle-particle / sprayed-wall events, ratio",
+            f"{near['particleParticle']} / {near['particleSprayedWall']}, "
+            f"{fmt(in_window.wall_to_particle_ratio)}",
+        )
+    )
+    section.definitions = [
+        ("collisions", definition(collision_metrics)),
+        (
+            "in the analysis window",
+            "The same counts over the events whose onset time lies in the analysis window "
+            "[T0, T1]; nearWallRates = near-wall count / (T1 - T0) [1/s].",
+        ),
+    ]
     write_csv(
         out / "collisions_vs_time.csv",
         [

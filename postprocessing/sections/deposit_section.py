@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from postprocessing import figures
-from postprocessing.deposit import deposit_history
+from postprocessing.deposit import DepositHistory, deposit_history
 from postprocessing.mass import mass_balance
 from postprocessing.rundata import RunData
 from postprocessing.sections.common import (
@@ -32,6 +34,8 @@ def deposit_section(run: RunData, out: Path) -> Section:
         snaps, scene.wall_distance, scene.bonding_zone, scene.particle_density
     )
     balance = mass_balance(snaps, history.mass, run.events, scene.particle_density, scene.mass_rate)
+    window = run.window
+    inside = window.contains(history.times)
     section = Section("deposit", "Deposit and mass bookkeeping")
     last = -1
     section.metrics = {
@@ -53,6 +57,7 @@ def deposit_section(run: RunData, out: Path) -> Section:
             else float(balance.unaccounted.max()),
             "nominalInserted": float(balance.nominal[last]),
         },
+        "window": {**window.to_dict(), **_window_deposit(history, inside)},
     }
     mass = section.metrics["mass"]
     section.rows += [
@@ -72,8 +77,22 @@ def deposit_section(run: RunData, out: Path) -> Section:
         ),
         Row("mass unaccounted (largest over the run)", fmt(mass["maxUnaccounted"], "kg")),
     ]
+    section.rows.append(
+        Row(
+            f"deposited mass at the end of the analysis window ({window.describe()}) / "
+            "deposition rate over it",
+            f"{fmt(section.metrics['window']['depositedMass'], 'kg')} / "
+            f"{fmt(section.metrics['window']['depositionRate'], 'kg/s')}",
+        )
+    )
     section.definitions = [
         ("deposited", definition(deposit_history)),
+        (
+            "deposit in the analysis window",
+            "depositedMass = deposited mass of the last snapshot in [T0, T1]; "
+            "depositionRate = (its deposited mass - that of the first snapshot in "
+            "[T0, T1]) / (their time difference) [kg/s].",
+        ),
         ("mass bookkeeping", definition(mass_balance)),
     ]
     if balance.left is None:
@@ -116,3 +135,17 @@ def deposit_section(run: RunData, out: Path) -> Section:
         ("mass_balance.png", "Particle mass bookkeeping against time"),
     ]
     return section
+
+
+def _window_deposit(history: DepositHistory, inside: np.ndarray) -> dict[str, float | None]:
+    idx = np.flatnonzero(inside)
+    if idx.size == 0:
+        return {"depositedMass": None, "depositionRate": None, "snapshots": 0}
+    first, last = idx[0], idx[-1]
+    span = history.times[last] - history.times[first]
+    rate = (history.mass[last] - history.mass[first]) / span if span > 0 else None
+    return {
+        "depositedMass": float(history.mass[last]),
+        "depositionRate": None if rate is None else float(rate),
+        "snapshots": int(idx.size),
+    }

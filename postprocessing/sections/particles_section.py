@@ -9,6 +9,7 @@ import numpy as np
 
 from postprocessing import figures, renders
 from postprocessing.particles import (
+    FirstFlight,
     FreeJet,
     diffusion_angle,
     jet_centroid,
@@ -30,6 +31,8 @@ from postprocessing.sections.common import (
 )
 from postprocessing.sizes import LARGE_PARTICLES, SMALL_PARTICLES, classify
 
+_DEG = np.degrees(1.0)
+
 
 def particles_section(run: RunData, out: Path) -> Section:
     """Particle speeds by size, time to steady jet, diffusion angles, jet deflection."""
@@ -37,18 +40,19 @@ def particles_section(run: RunData, out: Path) -> Section:
     scene = run.scene
     snaps = run.snapshots
     classes = scene.diameters
-    free_jet = FreeJet(scene.wall_distance, run.options.near_wall_distance)
+    jet = run.jet
+    steady = run.steady_jet
+    window = run.window
     section = Section("particles", "Particles")
 
     history = speed_history(snaps, classes)
-    steady = time_to_steady_jet(snaps, free_jet)
-    window = [s for s in snaps if steady.time is not None and s.time >= steady.time] or snaps
-    profile = speed_profile(window, classes, scene.wall_distance, run.options.x_bin_width)
+    analysed = window.snapshots(snaps)
+    profile = speed_profile(analysed, classes, jet, run.options.x_bin_width)
     angles = {
-        "small": diffusion_angle(window, SMALL_PARTICLES, free_jet),
-        "large": diffusion_angle(window, LARGE_PARTICLES, free_jet),
+        "small": diffusion_angle(analysed, SMALL_PARTICLES, jet),
+        "large": diffusion_angle(analysed, LARGE_PARTICLES, jet),
     }
-    line = jet_centroid(window, free_jet, run.options.centroid_bin_width)
+    line = jet_centroid(analysed, jet, run.options.centroid_bin_width)
     unclassified = sum(int(np.sum(classify(s.diameter, classes) < 0)) for s in snaps)
     impact = run.arrivals
     impact_deflection = (
@@ -60,15 +64,17 @@ def particles_section(run: RunData, out: Path) -> Section:
         peak_bin = None
         if np.any(np.isfinite(profile.mean[k])):
             peak_bin = int(np.nanargmax(profile.mean[k]))
+        extreme = np.nanmax(history.peak[k], initial=-np.inf)
         by_class.append(
             {
                 "diameter": d,
-                "maxSpeed": to_float(np.nanmax(history.peak[k], initial=-np.inf)),
-                "meanSpeedAtEnd": to_float(history.mean[k, -1]),
                 "peakMeanSpeedAlongX": None
                 if peak_bin is None
                 else to_float(profile.mean[k, peak_bin]),
                 "xOfPeakMeanSpeed": None if peak_bin is None else float(profile.centres[peak_bin]),
+                "peakMeanSpeedOverTime": to_float(np.nanmax(history.mean[k], initial=-np.inf)),
+                "meanSpeedAtEnd": to_float(history.mean[k, -1]),
+                "maxSingleParticleSpeed": to_float(extreme),
             }
         )
     section.metrics = {
@@ -76,13 +82,16 @@ def particles_section(run: RunData, out: Path) -> Section:
         "timeRange": [snaps[0].time, snaps[-1].time],
         "sizeClasses": list(classes),
         "unclassifiedParticleSamples": unclassified,
-        "freeJet": {"start": 0.0, "end": free_jet.end},
+        "population": _population(jet),
+        "freeJet": {"start": 0.0, "end": jet.end},
         "timeToSteadyJet": steady.time,
+        "window": window.to_dict(),
         "analysisWindow": {
-            "start": window[0].time,
-            "end": window[-1].time,
-            "snapshots": len(window),
+            "start": window.start,
+            "end": window.end,
+            "snapshots": len(analysed),
             "steady": steady.time is not None,
+            "source": window.source,
         },
         "byClass": by_class,
         "diffusion": {
@@ -90,7 +99,12 @@ def particles_section(run: RunData, out: Path) -> Section:
                 "diameters": list(group),
                 "halfAngle": a.half_angle,
                 "fullAngle": a.full_angle,
+                "halfAngleXY": a.half_angle_xy,
+                "fullAngleXY": a.full_angle_xy,
                 "count": a.count,
+                "countXY": a.count_xy,
+                "backward": a.backward,
+                "population": a.population,
             }
             for (name, a), group in zip(
                 angles.items(), (SMALL_PARTICLES, LARGE_PARTICLES), strict=True
@@ -112,34 +126,43 @@ def particles_section(run: RunData, out: Path) -> Section:
     )
     section.rows.append(
         Row(
-            "snapshots analysed (diffusion, profile, centroid)",
-            f"{len(window)}, t = {window[0].time:g}-{window[-1].time:g} s"
-            + ("" if steady.time is not None else " (all: jet not steady)"),
+            "analysis window (speed profile, diffusion, centroid)",
+            f"{window.describe()}; {len(analysed)} snapshots",
         )
     )
+    section.rows.append(Row("jet population", _population_text(jet)))
     for entry in by_class:
         d = entry["diameter"]
         key = f"particles.peakSpeed.{d:g}"
         section.rows.append(
             Row(
-                f"{d * 1e3:g} mm: peak of mean speed along x",
+                f"{d * 1e3:g} mm: peak of the mean speed along x (headline)",
                 fmt(entry["peakMeanSpeedAlongX"], "m/s"),
                 paper_text(key, "m/s") if key in PAPER else "",
             )
         )
         section.rows.append(
-            Row(f"{d * 1e3:g} mm: maximum speed of any particle", fmt(entry["maxSpeed"], "m/s"))
+            Row(
+                f"{d * 1e3:g} mm: extreme speed of a single particle (not the headline)",
+                fmt(entry["maxSingleParticleSpeed"], "m/s"),
+            )
         )
     for name, a in angles.items():
+        paper = paper_text(f"particles.diffusionAngle.{name}", "deg", _DEG)
         section.rows.append(
             Row(
-                f"diffusion half-angle, {name} ({a.count} directions)",
-                fmt(a.half_angle, "deg", np.degrees(1.0)),
-                paper_text(f"particles.diffusionAngle.{name}", "deg", np.degrees(1.0)),
+                f"diffusion half-angle / full angle, {name}, 3-D ({a.count} directions)",
+                f"{fmt(a.half_angle, 'deg', _DEG)} / {fmt(a.full_angle, 'deg', _DEG)}",
+                paper,
             )
         )
         section.rows.append(
-            Row(f"diffusion full angle, {name}", fmt(a.full_angle, "deg", np.degrees(1.0)))
+            Row(
+                f"diffusion half-angle / full angle, {name}, projected on XY "
+                f"({a.count_xy} directions)",
+                f"{fmt(a.half_angle_xy, 'deg', _DEG)} / {fmt(a.full_angle_xy, 'deg', _DEG)}",
+                paper,
+            )
         )
     section.rows.append(
         Row(
@@ -152,9 +175,9 @@ def particles_section(run: RunData, out: Path) -> Section:
         Row("jet deflection at the wall (mean -y of arrivals)", fmt(impact_deflection, "m"))
     )
     section.definitions = [
-        ("free jet", definition(FreeJet)),
+        ("jet population", definition(type(jet))),
         ("speed vs time", definition(speed_history)),
-        ("speed vs distance", definition(speed_profile)),
+        ("speed vs distance, headline speed", definition(speed_profile)),
         ("time to steady jet", definition(time_to_steady_jet)),
         ("diffusion angle", definition(diffusion_angle)),
         ("jet deflection", definition(jet_centroid)),
@@ -164,7 +187,13 @@ def particles_section(run: RunData, out: Path) -> Section:
             "particles that arrived (event kind 7, or 6 in the fallback): where the jet hits.",
         ),
     ]
-    if steady.time is None:
+    if isinstance(jet, FreeJet):
+        section.notes.append(
+            "No arrival events (kinds 7 or 6): rebounding particles cannot be told from the "
+            "jet, so the diffusion angles, speed profile and centroid use the free jet "
+            "(v_x > 0), rebounders turned back by the air included."
+        )
+    if steady.time is None and window.source != "option":
         section.notes.append(
             "The jet did not become steady by the criterion; diffusion, "
             "speed profile and centroid pool all snapshots, the transient included."
@@ -234,14 +263,32 @@ def particles_section(run: RunData, out: Path) -> Section:
     figures.diffusion_cdf(angles, out / "diffusion_angles.png")
     section.figures += [
         ("particle_speed_vs_time.png", "Mean and peak speed by size class against time"),
-        ("particle_speed_vs_x.png", "Mean and peak speed by size class along x (v_x > 0)"),
-        ("steady_jet.png", "Free-jet particle count and mean speed: steady-jet criterion"),
+        (
+            "particle_speed_vs_x.png",
+            f"Mean and peak speed by size class along x ({_population_text(jet)})",
+        ),
+        ("steady_jet.png", "Jet particle count and mean speed: steady-jet criterion"),
         ("jet_centroid.png", "Jet centroid line and its deflection at the wall"),
-        ("diffusion_angles.png", "Angles of velocity directions to the nozzle axis"),
+        (
+            "diffusion_angles.png",
+            "Angles of velocity directions to the nozzle axis, 3-D and projected on XY",
+        ),
     ]
     if run.options.renders:
         section.figures += _particle_renders(run, out)
     return section
+
+
+def _population(jet: FirstFlight | FreeJet) -> dict[str, str | None]:
+    if isinstance(jet, FirstFlight):
+        return {"name": jet.name, "arrivalEvents": jet.source}
+    return {"name": jet.name, "arrivalEvents": None}
+
+
+def _population_text(jet: FirstFlight | FreeJet) -> str:
+    if isinstance(jet, FirstFlight):
+        return f"first flight: not yet arrived (events {jet.source})"
+    return "free jet v_x > 0 (no arrival events: rebounders included)"
 
 
 def _particle_renders(run: RunData, out: Path) -> list[tuple[str, str]]:

@@ -39,6 +39,10 @@ def rebound_section(run: RunData, out: Path) -> Section:
         )
     scene = run.scene
     metrics = rebound_metrics(record, scene.diameters, scene.particle_density, run.time_edges)
+    window = run.window
+    in_window = rebound_metrics(
+        window.arrivals(record), scene.diameters, scene.particle_density, run.time_edges
+    )
     section = Section("rebound", "Rebound")
     crossings = []
     for c in record.crossings:
@@ -69,6 +73,12 @@ def rebound_section(run: RunData, out: Path) -> Section:
             )
         ],
         "speedAtPlanes": crossings,
+        "window": {
+            **window.to_dict(),
+            "arrivedMass": in_window.arrived_mass,
+            "reboundedMass": in_window.rebounded_mass,
+            "ratio": in_window.ratio,
+        },
     }
     section.rows.append(
         Row(
@@ -83,6 +93,12 @@ def rebound_section(run: RunData, out: Path) -> Section:
             "rebound ratio by mass, total",
             f"{fmt(metrics.ratio)} "
             f"({record.rebounded_id.size} of {record.arrived_id.size} particles)",
+        )
+    )
+    section.rows.append(
+        Row(
+            f"rebound ratio in the analysis window ({window.describe()})",
+            fmt(in_window.ratio),
         )
     )
     for entry in section.metrics["byClass"]:
@@ -101,6 +117,12 @@ def rebound_section(run: RunData, out: Path) -> Section:
     source = from_events if record.source == "events" else from_contacts_and_snapshots
     section.definitions = [
         ("rebound ratio", definition(rebound_metrics)),
+        (
+            "rebound ratio in the analysis window",
+            "R_W = M_rebounded(rebound time in [T0, T1]) / M_arrived(arrival time in "
+            "[T0, T1]): rebound and arrival mass flows over the window, equal to R in a "
+            "steady window and free of the end-of-run bias of late arrivals.",
+        ),
         ("arrived, rebounded, rebound speed", definition(source)),
     ]
     if record.source != "events":
