@@ -364,3 +364,22 @@ def speed_vs_size(
     )
     _legend(ax, 8)
     _save(fig, path)
+
+
+def momentum_budget(rows: Sequence[Mapping[str, float | None]], path: Path) -> None:
+    """Axial momentum flux of air, particles (and their incoming part), and the sum, along x."""
+    fig, axes = _figure()
+    ax = axes[0]
+    x = [r["x"] for r in rows]
+
+    def series(key: str) -> list[float]:
+        return [np.nan if r[key] is None else r[key] for r in rows]
+
+    air, part = np.array(series("airMomentumFlux")), np.array(series("particleMomentumFlux"))
+    ax.plot(x, air, "o-", label="air J_a")
+    ax.plot(x, part, "s-", label="particles J_p")
+    ax.plot(x, series("jetParticleMomentumFlux"), "s:", label="particles, incoming part")
+    ax.plot(x, air + part, "k--", label="J_a + J_p")
+    ax.set(xlabel="x [m]", ylabel="axial momentum flux [N]", title="Momentum budget of the jet")
+    _legend(ax, 8)
+    _save(fig, path)
