@@ -2,6 +2,10 @@
 
 Commands
 --------
+check CASE_DIR --run KIND [--np N]
+    Refuse bad input before any compute (:mod:`casesetup.check`): every parameter a run
+    of KIND (coupled, smoke, demOnly, slump, air) will use, on N MPI ranks; writes
+    nothing. Every Allrun runs it first.
 dem-variables CASE_DIR
     Write ``CASE_DIR/DEM/caseParameters.lmp`` from ``CASE_DIR/caseParameters``, with the
     derived DEM quantities (:mod:`casesetup.dem_derived`); logs the insertion chosen.
@@ -24,6 +28,7 @@ import sys
 from pathlib import Path
 
 from casesetup import slump
+from casesetup.check import RUN_KINDS, check_case
 from casesetup.coupling_checks import check_coupling
 from casesetup.errors import ParameterError
 from casesetup.insertion import insertion_plan
@@ -38,6 +43,10 @@ EXIT_UNSAFE_STEP = 3
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m casesetup")
     sub = parser.add_subparsers(dest="command", required=True)
+    chk = sub.add_parser("check", help="refuse bad input before any compute")
+    chk.add_argument("case", type=Path)
+    chk.add_argument("--run", required=True, choices=RUN_KINDS, help="what the Allrun runs")
+    chk.add_argument("--np", type=int, default=1, help="MPI ranks of the run")
     dem = sub.add_parser("dem-variables", help="write DEM/caseParameters.lmp")
     dem.add_argument("case", type=Path)
     guard = sub.add_parser("check-timestep", help="check the DEM step against the guard")
@@ -52,6 +61,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     try:
+        if args.command == "check":
+            print(check_case(args.case, args.run, args.np).text())
+            return 0
         params = load_parameters(args.case)
         if args.command == "dem-variables":
             out = args.case / "DEM" / "caseParameters.lmp"
