@@ -2,7 +2,8 @@
 
 Runs the fixed-cloud test case (tests/cases/couplingVoidFraction) in frozen air for a
 few coupling steps with clouds of increasing size, at np 1 and np 2, and reads the
-solver's own timing split (postProcessing/cfdDemCoupling/summary.json). The exchange is
+solver's own timing split (postProcessing/cfdDemCoupling/summary.json, CPU seconds of the
+master rank per part). The exchange is
 point-to-point (each particle goes only to the ranks whose sub-mesh box holds it), so
 its cost should grow linearly with the particle count and split across ranks.
 
@@ -24,6 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "tests"), str(ROOT / "scripts")]
 
 from conftest import copy_case, run, set_parameters  # noqa: E402
+from profile_coupling import GROUPS  # noqa: E402
 
 from postprocessing.atomic import write_atomically  # noqa: E402
 
@@ -33,6 +35,7 @@ CLOUDS = [  # (box side [m], cloud side [m], solid fraction of the cloud)
     (0.48, 0.24, 0.25),
 ]
 STEPS = 20
+EXCHANGE = GROUPS["exchange"]
 
 
 def measure(work: Path, box: float, cloud: float, fraction: float, np_: int) -> dict:
@@ -52,19 +55,19 @@ def measure(work: Path, box: float, cloud: float, fraction: float, np_: int) -> 
     )
     run(["./Allrun", "-parallel"] if np_ == 2 else ["./Allrun"], case, timeout=3600)
     summary = json.loads((case / "postProcessing" / "cfdDemCoupling" / "summary.json").read_text())
-    wall = summary["wallTime"]
-    exchange = wall["locate"] + wall["voidFraction"] + wall["drag"]
-    return {
+    cpu = summary["cpuTime"]  # master rank; wall times include waiting for a shared core
+    steps = summary["nSteps"]
+    row = {
         "np": np_,
         "nParticles": summary["nParticlesEnd"],
         "cells": 32**3,
-        "steps": summary["nSteps"],
-        "exchangePerStep": exchange / summary["nSteps"],
-        "locatePerStep": wall["locate"] / summary["nSteps"],
-        "voidFractionPerStep": wall["voidFraction"] / summary["nSteps"],
-        "dragPerStep": wall["drag"] / summary["nSteps"],
-        "demPerStep": wall["dem"] / summary["nSteps"],
+        "steps": steps,
+        "exchangePerStep": sum(cpu[p] for p in EXCHANGE) / steps,
+        "demPerStep": cpu["DEM"] / steps,
+        "loadAverage": summary["loadAverage"],
     }
+    row.update({f"{p}PerStep": cpu[p] / steps for p in EXCHANGE})
+    return row
 
 
 def main() -> int:
@@ -80,10 +83,9 @@ def main() -> int:
                 r = rows[-1]
                 print(
                     f"np {r['np']}  particles {r['nParticles']:6d}  exchange "
-                    f"{1e3 * r['exchangePerStep']:8.2f} ms/step (locate "
-                    f"{1e3 * r['locatePerStep']:.2f}, voidFraction "
-                    f"{1e3 * r['voidFractionPerStep']:.2f}, drag {1e3 * r['dragPerStep']:.2f})"
-                    f"  per particle {1e6 * r['exchangePerStep'] / r['nParticles']:.2f} us",
+                    f"{1e3 * r['exchangePerStep']:8.2f} cpu ms/step ("
+                    + ", ".join(f"{p} {1e3 * r[p + 'PerStep']:.2f}" for p in EXCHANGE)
+                    + f")  per particle {1e6 * r['exchangePerStep'] / r['nParticles']:.2f} us",
                     flush=True,
                 )
     result = {"machine": platform.node(), "processor": platform.processor(), "rows": rows}

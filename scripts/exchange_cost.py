@@ -1,14 +1,16 @@
 """Benchmark from finished runs: cost of each part of a coupling step against particle count.
 
 Reads the per-step log of coupled runs (``postProcessing/cfdDemCoupling/0/coupling.dat``,
-whose timing columns are cumulative wall-clock seconds of the run) and splits the steps
-into bins of the number of particles in the domain. Per bin and per run it gives the
-mean wall time per coupling step of the CFD (PIMPLE), the DEM (LIGGGHTS), particle
-location (routing to the ranks and cell search), the void fraction (deposit and
-smoothing) and the drag (evaluation, deposit and smoothing of the source); the exchange
-is locate + void fraction + drag. Runs at np 1 and np 2 of the same case compare the
-ranks; the bins compare particle counts within one run (these machines are noisy:
-compare ratios, not absolute times).
+whose ``wall<Part>`` and ``cpu<Part>`` columns are the seconds of each step in each part,
+scripts/profile_coupling.py) and splits the steps into bins of the number of particles
+in the domain. Per bin and per run it gives the mean CPU time per coupling step of the
+CFD (PIMPLE: UEqn + pEqn + turbulence + cfdOther), the DEM (LIGGGHTS), particle location
+(cell search), the void fraction (deposit and clipping), the drag (interpolation,
+evaluation, deposit), the smoothing solves and the communication between ranks; the
+exchange is the sum of the last five. Runs at np 1 and np 2 of the same case compare the
+ranks; the bins compare particle counts within one run. CPU times, because wall times on
+a shared machine include waiting for a core (these machines are noisy: compare ratios,
+not absolute times).
 
 Usage: python scripts/exchange_cost.py RUN [RUN ...] [--bins 6] [--out FILE.json]
 (through `source scripts/env.sh`)
@@ -23,24 +25,23 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from profile_coupling import GROUPS, read_coupling_log
 
 from postprocessing.atomic import write_atomically
 
-PARTS = ("tCFD", "tDEM", "tLocate", "tVoidFraction", "tDrag")
-
-
-def read_log(run: Path) -> dict[str, np.ndarray]:
-    """Columns of a run's coupling.dat by name (the header line names them)."""
-    path = run / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat"
-    names = path.open().readline().lstrip("#").split()
-    data = np.loadtxt(path, ndmin=2)
-    return {name: data[:, k] for k, name in enumerate(names)}
+EXCHANGE = GROUPS["exchange"]
+PARTS = ("CFD", "DEM", *EXCHANGE)
 
 
 def step_costs(run: Path, edges: np.ndarray) -> list[dict]:
-    """Mean wall time per step of each part, per particle-count bin [s]."""
-    log = read_log(run)
-    per_step = {part: np.diff(log[part], prepend=0.0) for part in PARTS}
+    """Mean CPU time per step of each part, per particle-count bin [s]."""
+    log = read_coupling_log(run)
+
+    def cpu(part: str) -> np.ndarray:
+        return log["cpu" + part[0].upper() + part[1:]]
+
+    per_step = {part: cpu(part) for part in ("DEM", *EXCHANGE)}
+    per_step["CFD"] = sum(cpu(p) for p in GROUPS["CFD"])
     particles = log["nParticles"]
     rows = []
     for low, high in itertools.pairwise(edges):
@@ -50,7 +51,7 @@ def step_costs(run: Path, edges: np.ndarray) -> list[dict]:
         row = {"particlesFrom": int(low), "particlesTo": int(high), "steps": int(sel.sum())}
         row["meanParticles"] = float(particles[sel].mean())
         row.update({part: float(per_step[part][sel].mean()) for part in PARTS})
-        row["exchange"] = row["tLocate"] + row["tVoidFraction"] + row["tDrag"]
+        row["exchange"] = sum(row[part] for part in EXCHANGE)
         rows.append(row)
     return rows
 
@@ -62,10 +63,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path)
     args = parser.parse_args(argv)
 
-    top = max(read_log(run)["nParticles"].max() for run in args.runs)
+    top = max(read_coupling_log(run)["nParticles"].max() for run in args.runs)
     edges = np.linspace(0, top + 1, args.bins + 1).round()
     result = {"runs": {}}
-    print("run | particles | steps | CFD | DEM | locate | voidFraction | drag | exchange [ms/step]")
+    print("run | particles | steps | " + " | ".join(PARTS) + " | exchange [cpu ms/step]")
     for run in args.runs:
         ranks = max(1, len(list(run.glob("processor[0-9]*"))))  # a killed run has no summary
         rows = step_costs(run, edges)

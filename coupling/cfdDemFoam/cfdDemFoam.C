@@ -27,6 +27,8 @@ Description
 #include "liggghtsEngine.H"
 #include "cfdDemCoupling.H"
 #include "couplingLog.H"
+#include "couplingProfile.H"
+#include "Tuple2.H"
 #include "particleTracks.H"
 
 int main(int argc, char *argv[])
@@ -47,13 +49,18 @@ int main(int argc, char *argv[])
     Info<< "\nStarting time loop\n" << endl;
 
     scalar CoNum = 0;
+    point CoLocation = Zero;
     if (solveAir)
     {
         #include "couplingCourantNo.H"
     }
 
+    // The function objects of a step run in runTime.run() at the top of the
+    // next one: their time and the write are charged to the next step.
     while (runTime.run())
     {
+        profile.enter(couplingProfile::part::cfdOther);
+
         #include "setCouplingDeltaT.H"
 
         ++runTime;
@@ -68,8 +75,10 @@ int main(int argc, char *argv[])
 
             while (pimple.loop())
             {
+                profile.enter(couplingProfile::part::UEqn);
                 #include "UEqn.H"
 
+                profile.enter(couplingProfile::part::pEqn);
                 while (pimple.correct())
                 {
                     #include "pEqn.H"
@@ -77,20 +86,24 @@ int main(int argc, char *argv[])
 
                 if (pimple.turbCorr())
                 {
+                    profile.enter(couplingProfile::part::turbulence);
                     laminarTransport.correct();
                     turbulence->correct();
                 }
             }
+            profile.enter(couplingProfile::part::cfdOther);
+            profile.addMeshIterations(mesh);
         }
-        timeCFD += stepTimer.timeIncrement();
 
         #include "checkState.H"
 
+        profile.enter(couplingProfile::part::write);
         runTime.write();
         runTime.printExecutionTime(Info);
     }
+    profile.endStep();
 
-    log.writeSummary(coupling, timeCFD, timeDEM, dem->nGlobal());
+    log.writeSummary(coupling, profile, dem->nGlobal());
 
     // The DEM input's closing commands (e.g. renaming its .part outputs),
     // only after a clean end of the run.

@@ -14,5 +14,10 @@
             << " is the last good state." << exit(FatalError);
     }
 
-    log.write(runTime.value(), coupling, *dem, demImpulse, timeCFD, timeDEM);
+    profile.endStep();
+    log.write
+    (
+        runTime.value(), coupling, *dem, demImpulse, nDemSteps, profile,
+        CoNum, CoLocation
+    );
 }

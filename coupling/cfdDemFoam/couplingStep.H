@@ -7,10 +7,10 @@ if (coupling.twoWay())
     alphacf = fvc::interpolate(alphac);
     alphaPhi = alphacf*phi;
 }
-stepTimer.timeIncrement();
 
+profile.enter(couplingProfile::part::DEM);
 dem->run(nDemSteps);
-timeDEM += stepTimer.timeIncrement();
+profile.enter(couplingProfile::part::cfdOther);
 
 double demImpulse[3];
 dem->takeDragImpulse(demImpulse);

@@ -1,5 +1,8 @@
 // The coupling, and the air equations' view of the particles.
 
+// Where the time goes, per part of each step (couplingLog writes it)
+couplingProfile profile;
+
 cfdDemCoupling coupling
 (
     mesh,
@@ -7,7 +10,8 @@ cfdDemCoupling coupling
     *dem,
     voidFraction,
     rho.value(),
-    (rho*nu).value()
+    (rho*nu).value(),
+    profile
 );
 
 // The void fraction of the particles present at the start, so that
@@ -44,6 +48,3 @@ autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>> turbulenc
 turbulence->validate();
 
 couplingLog log(mesh);
-clockTime stepTimer;
-scalar timeCFD = 0;
-scalar timeDEM = 0;

@@ -124,7 +124,8 @@ Foam::cfdDemCoupling::cfdDemCoupling
     shotcrete::liggghtsEngine& dem,
     volScalarField& voidFraction,
     const scalar rho,
-    const scalar mu
+    const scalar mu,
+    couplingProfile& profile
 )
 :
     mesh_(mesh),
@@ -182,9 +183,7 @@ Foam::cfdDemCoupling::cfdDemCoupling
     procBoxes_(Pstream::nProcs()),
     maxMomentumError_(0),
     nAlphaBoundHits_(0),
-    timeLocate_(0),
-    timeVoidFraction_(0),
-    timeDrag_(0),
+    profile_(profile),
     checkedDiameter_(0)
 {
     if (minVoidFraction_ <= 0 || minVoidFraction_ >= 1)
@@ -248,11 +247,13 @@ void Foam::cfdDemCoupling::exchange
     const volScalarField& p
 )
 {
+    typedef couplingProfile::solve solve;
     const label nProcs = Pstream::nProcs();
     const scalarField& V = mesh_.V();
     const scalar pi = constant::mathematical::pi;
 
-    clockTime timer;
+    typedef couplingProfile::part part;
+    const couplingProfile::section exchangeSection(profile_, part::locate);
 
     // 1. Route the owned particles to the ranks whose sub-mesh may hold them
 
@@ -279,7 +280,9 @@ void Foam::cfdDemCoupling::exchange
     {
         maxDiameter = max(maxDiameter, 2*r);
     }
+    profile_.enter(part::communication);
     reduce(maxDiameter, maxOp<scalar>());
+    profile_.enter(part::locate);
     if (maxDiameter > checkedDiameter_)
     {
         checkParticleSizes(maxDiameter);
@@ -315,7 +318,9 @@ void Foam::cfdDemCoupling::exchange
             b.m[k] = P.mass[i];
         }
     }
+    profile_.enter(part::communication);
     const List<particleBatch> hosted(exchangeBatches(outgoing));
+    profile_.enter(part::locate);
 
     // Locate each hosted particle in this rank's cells
     List<labelList> hostCell(nProcs);
@@ -335,7 +340,8 @@ void Foam::cfdDemCoupling::exchange
         }
     }
     cellHint_.transfer(newHint);
-    timeLocate_ += timer.timeIncrement();
+
+    profile_.enter(part::communication);
 
     // Nothing in the air yet (e.g. before the first particles enter): skip the
     // spreading and the interpolation, which cost a few passes over the mesh.
@@ -346,6 +352,8 @@ void Foam::cfdDemCoupling::exchange
     }
 
     // 2. Void fraction from the solid volume in each cell, spread
+
+    profile_.enter(part::voidFraction);
 
     volScalarField solidFraction
     (
@@ -366,7 +374,9 @@ void Foam::cfdDemCoupling::exchange
             }
         }
     }
-    smoothing_->smooth(solidFraction);
+    profile_.enter(part::smoothing);
+    profile_.addIterations(solve::smoothing, smoothing_->smooth(solidFraction));
+    profile_.enter(part::voidFraction);
 
     label nClipped = 0;
     scalarField& alpha = voidFraction_.primitiveFieldRef();
@@ -380,12 +390,14 @@ void Foam::cfdDemCoupling::exchange
         }
     }
     voidFraction_.correctBoundaryConditions();
+    profile_.enter(part::communication);
     report_.nAlphaBoundCells = returnReduce(nClipped, sumOp<label>());
     report_.minVoidFraction = gMin(alpha);
     nAlphaBoundHits_ += report_.nAlphaBoundCells;
-    timeVoidFraction_ += timer.timeIncrement();
 
     // 3. Drag of each hosted particle, and its reaction on the air
+
+    profile_.enter(part::drag);
 
     const interpolationCellPoint<vector> UInterp(U);
     const volVectorField gradP(rho_*fvc::grad(p));    // p is kinematic
@@ -453,7 +465,9 @@ void Foam::cfdDemCoupling::exchange
         replies[proci].uf.transfer(ufs);
         replies[proci].fExplicit.transfer(fEs);
     }
+    profile_.enter(part::communication);
     const List<dragBatch> answers(exchangeBatches(replies));
+    profile_.enter(part::drag);
 
     // Back on the rank that owns each particle: hand the data to LIGGGHTS
     std::vector<double> K(nLocal, 0.0), uf(3*nLocal, 0.0), fE(3*nLocal, 0.0);
@@ -482,12 +496,16 @@ void Foam::cfdDemCoupling::exchange
 
     // 4. Spread the reaction and linearise it for the fluid equation
 
-    smoothing_->smooth(forceRaw);
+    profile_.enter(part::smoothing);
+    profile_.addIterations(solve::smoothing, smoothing_->smooth(forceRaw));
+    profile_.enter(part::drag);
     dragForceDensity_.primitiveFieldRef() = forceRaw.primitiveField();
     dragForceDensity_.correctBoundaryConditions();
     if (twoWay())
     {
-        smoothing_->smooth(KslRaw);
+        profile_.enter(part::smoothing);
+        profile_.addIterations(solve::smoothing, smoothing_->smooth(KslRaw));
+        profile_.enter(part::drag);
         Ksl_.primitiveFieldRef() = KslRaw.primitiveField();
         dragSource_.primitiveFieldRef() =
             Ksl_.primitiveField()*U.primitiveField()
@@ -497,6 +515,8 @@ void Foam::cfdDemCoupling::exchange
     dragSource_.correctBoundaryConditions();
 
     // 5. Bookkeeping
+
+    profile_.enter(part::communication);
 
     report_.nParticles = returnReduce(nLocal, sumOp<label>());
     report_.nOutsideFluid =
@@ -508,7 +528,6 @@ void Foam::cfdDemCoupling::exchange
     report_.momentumError =
         scale > 0 ? mag(report_.particleDrag - report_.fluidDrag)/scale : 0;
     maxMomentumError_ = max(maxMomentumError_, report_.momentumError);
-    timeDrag_ += timer.timeIncrement();
 
     if (dem_.explicitDrag() && report_.minRelaxationTime < mesh_.time().deltaTValue())
     {

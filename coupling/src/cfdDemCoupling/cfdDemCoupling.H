@@ -44,7 +44,7 @@ SourceFiles
 #include "liggghtsEngine.H"
 #include "treeBoundBox.H"
 #include "Map.H"
-#include "clockTime.H"
+#include "couplingProfile.H"
 
 namespace Foam
 {
@@ -107,8 +107,8 @@ private:
     scalar maxMomentumError_;
     label nAlphaBoundHits_;
 
-    //- Wall-clock seconds per part, summed over the run
-    scalar timeLocate_, timeVoidFraction_, timeDrag_;
+    //- Where the time of the exchange goes
+    couplingProfile& profile_;
 
     //- Largest particle diameter checked against the cells so far
     scalar checkedDiameter_;
@@ -130,7 +130,8 @@ public:
         shotcrete::liggghtsEngine& dem,
         volScalarField& voidFraction,
         const scalar rho,
-        const scalar mu
+        const scalar mu,
+        couplingProfile& profile
     );
 
     //- Exchange with the particles at the current state of both phases
@@ -149,10 +150,6 @@ public:
     const exchangeReport& report() const { return report_; }
     scalar maxMomentumError() const { return maxMomentumError_; }
     label nAlphaBoundHits() const { return nAlphaBoundHits_; }
-
-    scalar timeLocate() const { return timeLocate_; }
-    scalar timeVoidFraction() const { return timeVoidFraction_; }
-    scalar timeDrag() const { return timeDrag_; }
 };
 
 } // End namespace Foam

@@ -13,11 +13,19 @@ Description
         time nParticles particleMass insertedMass nOutsideFluid
         minVoidFraction nAlphaBoundCells minRelaxationTime
         particleDragX Y Z fluidDragX Y Z momentumError
-        demDragImpulseX Y Z tCFD tDEM tLocate tVoidFraction tDrag
-    (forces [N], impulse [N s] over the step, times cumulative wall-clock s).
+        demDragImpulseX Y Z
+        deltaT nDemSteps CoNum CoX CoY CoZ loadAverage
+        wall<Part> ... cpu<Part> ... iter<Solve> ...
+    (forces [N], impulse [N s] over the step; CoX Y Z the centre of the cell
+    that sets CoNum; loadAverage the machine's 1-minute load; wall and cpu
+    the seconds of this step in each part of couplingProfile (UEqn pEqn
+    turbulence cfdOther DEM locate voidFraction drag smoothing communication
+    write), on the master rank; iter the linear-solver iterations of the step
+    (U p turbulence smoothing)).
 
     postProcessing/cfdDemCoupling/summary.json at the end of the run (written
-    to a temporary name and renamed): totals of the same quantities.
+    to a temporary name and renamed): totals of the same quantities, the
+    wall and cpu seconds per part of every rank.
 
 SourceFiles
     couplingLog.C
@@ -30,6 +38,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "OFstream.H"
 #include "cfdDemCoupling.H"
+#include "couplingProfile.H"
 
 namespace Foam
 {
@@ -40,28 +49,30 @@ class couplingLog
     fileName dir_;
     autoPtr<OFstream> file_;
     label nSteps_;
+    scalar startLoad_;
 
 public:
 
     explicit couplingLog(const fvMesh& mesh);
 
-    //- Append the line of the step just done
+    //- Append the line of the step just done (profile: its endStep() ran)
     void write
     (
         const scalar time,
         const cfdDemCoupling& coupling,
         const shotcrete::liggghtsEngine& dem,
         const double demImpulse[3],
-        const scalar timeCFD,
-        const scalar timeDEM
+        const label nDemSteps,
+        const couplingProfile& profile,
+        const scalar CoNum,
+        const point& CoLocation
     );
 
-    //- Write summary.json
+    //- Write summary.json (collective: every rank must call it)
     void writeSummary
     (
         const cfdDemCoupling& coupling,
-        const scalar timeCFD,
-        const scalar timeDEM,
+        const couplingProfile& profile,
         const label nParticles
     ) const;
 };

@@ -13,6 +13,14 @@
 #include "IStringStream.H"
 #include "addToRunTimeSelectionTable.H"
 
+namespace
+{
+    Foam::label sumIterations(const Foam::label n) { return n; }
+
+    template<class Cmpts>
+    Foam::label sumIterations(const Cmpts& n) { return Foam::cmptSum(n); }
+}
+
 namespace Foam
 {
 namespace smoothingModels
@@ -42,7 +50,7 @@ Foam::smoothingModels::diffusionSmoothing::diffusionSmoothing
 
 
 template<class Type>
-void Foam::smoothingModels::diffusionSmoothing::spread
+Foam::label Foam::smoothingModels::diffusionSmoothing::spread
 (
     GeometricField<Type, fvPatchField, volMesh>& field
 ) const
@@ -86,27 +94,29 @@ void Foam::smoothingModels::diffusionSmoothing::spread
      ==
         field
     );
-    smoothEqn.solve(mesh_.solver("smoothing"));
+    const label nIter =
+        sumIterations(smoothEqn.solve(mesh_.solver("smoothing")).nIterations());
 
     field.primitiveFieldRef() +=
         laplacian.ref().fvcLaplacian(L2, phiStar)().primitiveField();
     field.correctBoundaryConditions();
+    return nIter;
 }
 
 
-void Foam::smoothingModels::diffusionSmoothing::smooth
+Foam::label Foam::smoothingModels::diffusionSmoothing::smooth
 (
     volScalarField& field
 ) const
 {
-    spread(field);
+    return spread(field);
 }
 
 
-void Foam::smoothingModels::diffusionSmoothing::smooth
+Foam::label Foam::smoothingModels::diffusionSmoothing::smooth
 (
     volVectorField& field
 ) const
 {
-    spread(field);
+    return spread(field);
 }

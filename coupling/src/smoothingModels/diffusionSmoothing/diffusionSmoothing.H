@@ -55,7 +55,7 @@ class diffusionSmoothing
         const dimensionedScalar L_;
 
         template<class Type>
-        void spread(GeometricField<Type, fvPatchField, volMesh>& field) const;
+        label spread(GeometricField<Type, fvPatchField, volMesh>& field) const;
 
 public:
 
@@ -64,8 +64,8 @@ public:
     diffusionSmoothing(const dictionary& dict, const fvMesh& mesh);
 
     virtual scalar length() const { return L_.value(); }
-    virtual void smooth(volScalarField& field) const;
-    virtual void smooth(volVectorField& field) const;
+    virtual label smooth(volScalarField& field) const;
+    virtual label smooth(volVectorField& field) const;
 };
 
 } // End namespace smoothingModels

@@ -35,8 +35,8 @@ public:
     noSmoothing(const dictionary& dict, const fvMesh& mesh);
 
     virtual scalar length() const { return 0; }
-    virtual void smooth(volScalarField&) const {}
-    virtual void smooth(volVectorField&) const {}
+    virtual label smooth(volScalarField&) const { return 0; }
+    virtual label smooth(volVectorField&) const { return 0; }
 };
 
 } // End namespace smoothingModels

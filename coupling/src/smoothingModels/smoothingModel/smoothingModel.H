@@ -73,9 +73,10 @@ public:
     //- Spreading length [m] (0 for none)
     virtual scalar length() const = 0;
 
-    //- Spread a per-unit-volume cell field in place, conserving its integral
-    virtual void smooth(volScalarField& field) const = 0;
-    virtual void smooth(volVectorField& field) const = 0;
+    //- Spread a per-unit-volume cell field in place, conserving its
+    //  integral; returns the linear-solver iterations it took
+    virtual label smooth(volScalarField& field) const = 0;
+    virtual label smooth(volVectorField& field) const = 0;
 };
 
 } // End namespace Foam
