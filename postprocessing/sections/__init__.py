@@ -15,6 +15,7 @@ from postprocessing.sections.air_section import air_section
 from postprocessing.sections.collisions_section import collisions_section
 from postprocessing.sections.common import Row, Section, SkipSection, definition, write_csv
 from postprocessing.sections.deposit_section import deposit_section
+from postprocessing.sections.fidelity_section import fidelity_section
 from postprocessing.sections.momentum_section import momentum_section
 from postprocessing.sections.particles_section import particles_section
 from postprocessing.sections.rebound_section import rebound_section
@@ -37,4 +38,5 @@ SECTIONS: tuple[tuple[str, Callable[[RunData, Path], Section]], ...] = (
     ("rebound", rebound_section),
     ("deposit", deposit_section),
     ("momentum", momentum_section),
+    ("fidelity", fidelity_section),
 )
