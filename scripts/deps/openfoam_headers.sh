@@ -9,6 +9,10 @@ if [ -f "$OPENFOAM_SRC_TREE/.complete" ]; then
     echo "OpenFOAM headers up to date: $OPENFOAM_SRC_TREE"
     exit 0
 fi
+if ! build_lock openfoam_headers "$OPENFOAM_SRC_TREE/.complete"; then
+    echo "OpenFOAM headers up to date: $OPENFOAM_SRC_TREE (built while waiting for the lock)"
+    exit 0
+fi
 
 tarball=$("$SHOTCRETE_ROOT/scripts/deps/fetch_source.sh" openfoam "openfoam_${OPENFOAM_DEB_VERSION}.orig.tar.bz2")
 work="$OPENFOAM_SRC_TREE.tmp.$$"

@@ -8,6 +8,10 @@ if [ -f "$SHOTCRETE_VENV/.complete" ]; then
     echo "Python venv up to date: $SHOTCRETE_VENV"
     exit 0
 fi
+if ! build_lock venv "$SHOTCRETE_VENV/.complete"; then
+    echo "Python venv up to date: $SHOTCRETE_VENV (built while waiting for the lock)"
+    exit 0
+fi
 # venv scripts embed their own path, so the venv is built at its final path;
 # it counts as installed only once .complete is written at the end.
 rm -rf "$SHOTCRETE_VENV"

@@ -65,6 +65,16 @@ step() {
     printf '<== %s: %d.%01d s\n' "$name" "$((ms / 1000))" "$((ms % 1000 / 100))"
 }
 
+# Serialise the builders of one cache part: checkouts sharing the cache (worktrees) may
+# run make deps at once. Usage: build_lock NAME MARKER; returns 1 when MARKER appeared
+# (another builder finished the part) while waiting for the lock.
+build_lock() {
+    mkdir -p "$SHOTCRETE_CACHE/build"
+    exec 9>"$SHOTCRETE_CACHE/build/$1.lock"
+    flock 9
+    [ ! -f "$2" ]
+}
+
 die() {
     printf 'error: %s\n' "$*" >&2
     exit 1
