@@ -13,8 +13,9 @@ outcome:
 - ``unavailable``: the level cannot run with this tree (``message`` says why).
 
 The wall time of a level is the elapsed time of its Allrun measured here (``elapsed``,
-what a user waits for, preparation excluded); ``loadBefore``/``loadAfter`` are the
-1-minute load averages, to say what else was running.
+what a user waits for); a preparation (the steady air of a frozen-air level, once per
+mesh) is timed apart (``prepareElapsed``). ``loadBefore``/``loadAfter`` are the 1-minute
+load averages, to say what else was running.
 """
 
 from __future__ import annotations
@@ -80,7 +81,8 @@ def _write_result(level_dir: Path, data: dict[str, Any]) -> None:
     write_atomically(level_dir / LEVEL_FILE, json.dumps(data, indent=2) + "\n")
 
 
-def _environment() -> dict[str, str]:
+def run_environment() -> dict[str, str]:
+    """The environment of a level's run: this one, with ``SHOTCRETE_ROOT`` set."""
     env = dict(os.environ)
     env.setdefault("SHOTCRETE_ROOT", str(ROOT))
     return env
@@ -129,7 +131,7 @@ def prepare_steady_air(level_dir: Path, allrun: list[str]) -> Path:
         set_parameters(air_dir, entries)
     with (air_dir / STUDY_LOG).open("a") as log:
         proc = subprocess.run(
-            allrun, cwd=air_dir, stdout=log, stderr=subprocess.STDOUT, env=_environment()
+            allrun, cwd=air_dir, stdout=log, stderr=subprocess.STDOUT, env=run_environment()
         )
     if proc.returncode != 0:
         step, message = _failed_step(air_dir)
@@ -212,7 +214,9 @@ def run_level(
     _write_result(level_dir, data)
     try:
         if level.prepare == "steadyAir":
+            start = time.perf_counter()
             data["steadyAir"] = str(prepare_steady_air(level_dir, prefix + command))
+            data["prepareElapsed"] = time.perf_counter() - start
         start = time.perf_counter()
         with (level_dir / STUDY_LOG).open("a") as log:
             proc = subprocess.run(
@@ -220,7 +224,7 @@ def run_level(
                 cwd=level_dir,
                 stdout=log,
                 stderr=subprocess.STDOUT,
-                env=_environment(),
+                env=run_environment(),
             )
         data["elapsed"] = time.perf_counter() - start
         data["returncode"] = proc.returncode
@@ -256,7 +260,7 @@ def _report(level_dir: Path, study: Study) -> dict[str, Any]:
         report_command(level_dir, study.window),
         capture_output=True,
         text=True,
-        env=_environment(),
+        env=run_environment(),
     )
     if proc.returncode != 0:
         return {"status": "reportFailed", "message": proc.stderr.strip()}

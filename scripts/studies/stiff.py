@@ -56,7 +56,7 @@ from casesetup.timestep_guard import timestep_limits
 from studies.backends import Backend
 from studies.ladder import dem_step_parameters, end_time_parameters
 from studies.plan import Level, Study, plan_study
-from studies.runner import _environment, run_level
+from studies.runner import run_environment, run_level
 
 # The checks before compute, in order: python -m casesetup <verb> CASE_DIR.
 PRE_RUN_CHECKS = ("dem-variables", "check-timestep", "check-coupling")
@@ -170,7 +170,7 @@ def run_checks(level_dir: Path, checks: Sequence[str]) -> tuple[str | None, str]
             [sys.executable, "-m", "casesetup", verb, str(level_dir)],
             capture_output=True,
             text=True,
-            env=_environment(),
+            env=run_environment(),
         )
         if proc.returncode != 0:
             lines = (proc.stderr or proc.stdout).strip().splitlines()
