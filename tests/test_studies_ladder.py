@@ -20,7 +20,7 @@ import subprocess
 import sys
 
 import pytest
-from conftest import TEST_CASES, copy_case
+from conftest import CASES, TEST_CASES, copy_case
 from studies.fidelity import _richardson, relative_errors, worst
 from studies.headline import Metric, metric_catalogue
 from studies.richardson import extrapolate
@@ -156,6 +156,23 @@ def test_unknown_parameter_is_refused_before_anything_is_cloned(tmp_path) -> Non
         "a study sets only parameters the case already has"
     )
     assert not (tmp_path / "s").exists()
+
+
+def test_level_refused_by_its_allrun_check(tmp_path) -> None:
+    # The Allrun's runCheck (casesetup check) refuses an exit Mach number of 1.14 before
+    # any compute: the level is recorded as refused with the check's message.
+    case = copy_case(CASES / "shotcrete", tmp_path)
+    levels = tmp_path / "levels.json"
+    fast = {"name": "fast", "parameters": {"air/inletVelocity": 225.0}}
+    levels.write_text(json.dumps({"levels": [fast], "reference": "fast"}))
+    out = tmp_path / "s"
+    proc = studies("ladder", str(case), "--levels-file", str(levels), "-o", str(out), "--nice", "0")
+    assert proc.returncode == 0, proc.stderr
+    assert "not collected: the reference level fast has not been run" in proc.stdout
+    level = json.loads((out / "levels" / "fast" / "level.json").read_text())
+    assert level["status"] == "refused" and level["failedStep"] == "check"
+    assert "exit Mach number of 1.14" in level["message"]
+    assert not (out / "levels" / "fast" / "constant" / "polyMesh").exists()
 
 
 def test_richardson_recovers_a_known_order_and_limit() -> None:

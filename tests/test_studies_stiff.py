@@ -1,11 +1,13 @@
 """The stiff and extreme suite (`python -m studies stiff`): refusals and the stability verdict.
 
-- Refusal paths, on clones of cases/shotcrete (no compute: the checks run before any mesh
-  or solver): contacts 100x stiffer and particles 10x smaller at the case's DEM step
-  2.5e-6 s are refused by the time-step guard, whose message names the parameter, its
-  value, the limit and the step to use (SPEC section 7). The guard's limits for these
-  cases, from its closed forms (docs/dem_verification.md): Hertz contact particle-steel
-  t_c / 20 = 5.17e-7 s (stiff) and 3.26e-7 s (0.4 mm particles).
+- Each refusal path, on clones of cases/shotcrete (no compute: `casesetup check` runs
+  before any mesh or solver): contacts 100x stiffer and particles 10x smaller at the
+  case's DEM step 2.5e-6 s are refused by the time-step guard, whose message names the
+  parameter, its value, the limit and the step to use (SPEC section 7; its closed forms,
+  docs/dem_verification.md: Hertz contact particle-steel t_c / 20 = 5.17e-7 s stiff,
+  3.26e-7 s for 0.4 mm particles); inlet velocity x 2 and x 3 by the exit Mach number
+  (0.757 and 1.14 against air/maxExitMach 0.6: M = U_exit / 343 m/s with the mean exit
+  speed 75 x 2 (or 3) x (50/38)^2 m/s).
 - The verdict of a finished run (`judge`), on outputs written in the real formats with
   known defects: a clean run is stable; a particle faster than 1.5 x the nozzle exit air
   speed, an open mass balance, or a NaN in the coupling log each make it unstable.
@@ -33,34 +35,61 @@ def studies(*args: str) -> subprocess.CompletedProcess:
     )
 
 
-def test_stiff_and_small_cases_are_refused_before_compute(tmp_path) -> None:
+REFUSALS = {
+    "stiffContacts": (
+        "dem/timeStep = 2.5e-06 s exceeds the Hertz contact particle-steel limit",
+        "use dem/timeStep <= 5.17e-07 s",
+    ),
+    "smallParticles": (
+        "dem/timeStep = 2.5e-06 s exceeds the Hertz contact particle-steel limit",
+        "use dem/timeStep <= 3.26e-07 s",
+    ),
+    "inletVelocity2x": (
+        "parameter air/inletVelocity = 150 m/s gives an exit Mach number of 0.757",
+        "above the default limit air/maxExitMach = 0.6: the incompressible air model does "
+        "not hold there (SPEC section 2)",
+    ),
+    "inletVelocity3x": (
+        "parameter air/inletVelocity = 225 m/s gives an exit Mach number of 1.14",
+        "above the default limit air/maxExitMach = 0.6: the incompressible air model does "
+        "not hold there (SPEC section 2)",
+    ),
+}
+
+
+def test_each_refusal_path_of_the_suite(tmp_path) -> None:
+    case = copy_case(CASES / "shotcrete", tmp_path)
+    out = tmp_path / "suite"
+    proc = studies("stiff", str(case), "-o", str(out), "--cases", *REFUSALS)
+    assert proc.returncode == 0, proc.stderr
+    rows = {r["case"]: r for r in json.loads((out / "stiff.json").read_text())["rows"]}
+    assert set(rows) == set(REFUSALS)
+    for name, (start, end) in REFUSALS.items():
+        row, level = rows[name], out / "levels" / name
+        assert row["outcome"] == "refused" and row["check"] == "check --run coupled --np 1"
+        assert (
+            row["message"]
+            == f"error: {level / 'caseParameters'}: {start}" + (row["message"].split(start, 1)[1])
+        )
+        assert row["message"].endswith(end), row["message"]
+        # refused before compute: no mesh, no log, no DEM variables
+        assert not (level / "constant" / "polyMesh").exists()
+        assert not list(level.glob("log.*")) and not (level / "DEM" / "caseParameters.lmp").exists()
+    assert (out / "stiff.csv").read_text().count("refused") == len(REFUSALS)
+
+
+def test_the_checks_are_a_replaceable_list(tmp_path) -> None:
+    # The single guard check instead of the one `check`: the same refusal, by it.
     case = copy_case(CASES / "shotcrete", tmp_path)
     out = tmp_path / "suite"
     proc = studies(
-        "stiff", str(case), "-o", str(out), "--cases", "stiffContacts", "smallParticles",
-        "--check", "check-coupling", "check-timestep",
-    )  # fmt: skip
+        "stiff", str(case), "-o", str(out), "--cases", "stiffContacts", "--check", "check-timestep"
+    )
     assert proc.returncode == 0, proc.stderr
-    table = json.loads((out / "stiff.json").read_text())
-    rows = {r["case"]: r for r in table["rows"]}
-    assert set(rows) == {"stiffContacts", "smallParticles"}
-    expected = {"stiffContacts": "5.17e-07", "smallParticles": "3.26e-07"}
-    for name, step in expected.items():
-        row = rows[name]
-        assert row["outcome"] == "refused" and row["check"] == "check-timestep"
-        level = out / "levels" / name
-        assert row["message"].startswith(f"error: {level / 'caseParameters'}: ")
-        assert (
-            "dem/timeStep = 2.5e-06 s exceeds the Hertz contact particle-steel limit"
-            in (row["message"])
-        )
-        assert row["message"].endswith(f"use dem/timeStep <= {step} s")
-        # refused before compute: no mesh, no solver log
-        assert not (level / "constant" / "polyMesh").exists()
-        assert not list(level.glob("log.*"))
-    plan = json.loads((out / "study.json").read_text())
-    assert plan["options"]["checks"] == ["check-coupling", "check-timestep"]
-    assert (out / "stiff.csv").read_text().count("refused") == 2
+    row = json.loads((out / "stiff.json").read_text())["rows"][0]
+    assert row["outcome"] == "refused" and row["check"] == "check-timestep"
+    assert row["message"].endswith(REFUSALS["stiffContacts"][1])
+    assert json.loads((out / "study.json").read_text())["options"]["checks"] == ["check-timestep"]
 
 
 def _finished_run(root, speeds, balance_rows, coupling_value=1.0):

@@ -13,8 +13,8 @@ run-level STUDY_DIR (NAME | --index I) [--rerun] [--nice N]
     Run one level (a job array's task: ``--index $SLURM_ARRAY_TASK_ID``).
 collect STUDY_DIR [--window T0 T1]
     Write the fidelity table, JSON and plot from the levels that have ended.
-stiff CASE [-o STUDY_DIR] [--cases NAME ...] [--end-time T] [--np N] [--check VERB ...]
-      [--plan-only] [--rerun] [--nice N]
+stiff CASE [-o STUDY_DIR] [--cases NAME ...] [--end-time T] [--np N]
+      [--check "VERB [OPTIONS]" ...] [--plan-only] [--rerun] [--nice N]
     The stiff and extreme suite (SPEC section 7): each case is checked before compute
     (refused with the check's message) or run and judged stable or not; writes
     STUDY_DIR/stiff.json and stiff.csv (default CASE/studies/stiff).
@@ -79,10 +79,10 @@ def _parser() -> argparse.ArgumentParser:
     suite.add_argument(
         "--check",
         nargs="+",
-        metavar="VERB",
+        metavar="CHECK",
         default=list(stiff.PRE_RUN_CHECKS),
-        help="python -m casesetup verbs run before compute "
-        f"(default: {' '.join(stiff.PRE_RUN_CHECKS)})",
+        help="python -m casesetup checks run before compute, each 'VERB [OPTIONS]' "
+        "({np}: the ranks; default: " + ", ".join(repr(c) for c in stiff.PRE_RUN_CHECKS) + ")",
     )
     return parser
 
@@ -135,9 +135,9 @@ def _ladder(args: argparse.Namespace) -> int:
         return 0
     names = args.levels or [lv.name for lv in study.levels if lv.unavailable is None]
     backend.run(study, names)
-    if (
-        study.reference_metrics is None
-        and not (study.level_dir(study.reference) / "report" / "metrics.json").is_file()
+    if study.reference_metrics is None and (
+        study.reference is None
+        or not (study.level_dir(study.reference) / "report" / "metrics.json").is_file()
     ):
         print(f"not collected: the reference level {study.reference} has not been run")
         return 0

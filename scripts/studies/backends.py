@@ -29,6 +29,7 @@ class Backend(Protocol):
     """What `studies.__main__` needs of a back-end."""
 
     name: str
+    np: int
 
     def allrun_command(self) -> list[str]: ...
 
@@ -44,8 +45,8 @@ class LocalBackend:
     Attributes
     ----------
     np : int, default: 1
-        MPI ranks per run: 1 runs ``./Allrun``; N > 1 sets ``cfd/nProcs`` = N and runs
-        ``./Allrun -parallel`` (decomposePar, ``mpirun -np N``).
+        MPI ranks per run: 1 runs ``./Allrun``; N > 1 runs ``./Allrun -np N``
+        (decomposePar into N subdomains, ``mpirun -np N``).
     nice : int, default: 10
         Niceness of the runs (a shared machine; 0 on a dedicated one).
     rerun : bool, default: False
@@ -58,12 +59,12 @@ class LocalBackend:
     name: str = "local"
 
     def allrun_command(self) -> list[str]:
-        """``./Allrun`` (serial) or ``./Allrun -parallel`` (np from ``cfd/nProcs``)."""
-        return ["./Allrun"] if self.np == 1 else ["./Allrun", "-parallel"]
+        """``./Allrun`` (serial) or ``./Allrun -np N``."""
+        return ["./Allrun"] if self.np == 1 else ["./Allrun", "-np", str(self.np)]
 
     def level_parameters(self) -> dict[str, Any]:
-        """``cfd/nProcs`` = np for parallel runs, nothing for serial ones."""
-        return {} if self.np == 1 else {"cfd/nProcs": self.np}
+        """Nothing: the ranks are an Allrun option, not a parameter."""
+        return {}
 
     def run(self, study: Study, names: Sequence[str]) -> list[LevelResult]:
         """Run ``names`` in turn (each writes its ``level.json``)."""

@@ -92,7 +92,7 @@ def ladder_levels(
     end_time : float, optional
         ``run/endTime`` of every level (default the case's; `end_time_parameters`).
     common : dict, optional
-        Parameters every level sets (e.g. the back-end's ``cfd/nProcs``).
+        Parameters every level sets (a back-end's `level_parameters`).
 
     Returns
     -------

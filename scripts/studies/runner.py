@@ -6,8 +6,9 @@ turn, a job array runs ``python -m studies run-level STUDY_DIR --index I`` in ea
 outcome:
 
 - ``finished``: the Allrun ended with status 0 and the report was written;
-- ``refused``: a check step of the Allrun refused the case before compute (its
-  ``log.<step>.failed`` is one of `CHECK_STEPS`); ``message`` holds its ``error:`` line;
+- ``refused``: the Allrun refused the case before compute: its ``runCheck`` (``python -m
+  casesetup check``) ended it with status `EXIT_REFUSED`, or a check step's
+  ``log.<step>.failed`` is one of `CHECK_STEPS`; ``message`` holds the ``error:`` lines;
 - ``failed``: any other step failed (``failedStep``, ``message``: its last lines);
 - ``reportFailed``: the run finished but its report did not;
 - ``unavailable``: the level cannot run with this tree (``message`` says why).
@@ -36,6 +37,8 @@ from casesetup import load_parameters, set_parameters
 from studies.plan import Level, Study, clone_case, load_study
 
 LEVEL_FILE = "level.json"
+# An Allrun whose `runCheck` (scripts/RunFunctions) refused the case exits with this.
+EXIT_REFUSED = 2
 STUDY_LOG = "log.study"
 
 # Allrun steps that check the case before any compute (their log names): a failure of
@@ -126,8 +129,6 @@ def prepare_steady_air(level_dir: Path, allrun: list[str]) -> Path:
             if name.split("/")[0] in STEADY_AIR_SECTIONS and air_params.has(name)
         }
         entries["cfd/mode"] = "steady"
-        if level_params.has("cfd/nProcs") and air_params.has("cfd/nProcs"):
-            entries["cfd/nProcs"] = level_params.get("cfd/nProcs")
         set_parameters(air_dir, entries)
     with (air_dir / STUDY_LOG).open("a") as log:
         proc = subprocess.run(
@@ -218,7 +219,9 @@ def run_level(
             data["steadyAir"] = str(prepare_steady_air(level_dir, prefix + command))
             data["prepareElapsed"] = time.perf_counter() - start
         start = time.perf_counter()
-        with (level_dir / STUDY_LOG).open("a") as log:
+        log_path = level_dir / STUDY_LOG
+        offset = log_path.stat().st_size if log_path.exists() else 0
+        with log_path.open("a") as log:
             proc = subprocess.run(
                 prefix + command,
                 cwd=level_dir,
@@ -236,8 +239,12 @@ def run_level(
     data["ended"] = datetime.now(UTC).isoformat(timespec="seconds")
     if proc.returncode != 0:
         step, message = _failed_step(level_dir)
+        output = log_path.read_text(errors="replace")[offset:].splitlines()
+        errors = [line for line in output if line.startswith("error:")]
+        if step is None and proc.returncode == EXIT_REFUSED and errors:
+            step, message = "check", "\n".join(errors)
         data["failedStep"] = step
-        data["message"] = message
+        data["message"] = message or "\n".join(output[-15:])
         data["status"] = "refused" if step in CHECK_STEPS else "failed"
     elif report:
         data.update(_report(level_dir, study))

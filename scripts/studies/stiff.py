@@ -13,14 +13,16 @@ Cases, each a clone of the coupled case with a few parameters changed:
 - ``denseInlet``: ``particles/massRate`` x 3 (the insertion raises its speed to keep the
   solid fraction at ``particles/maxInletSolidFraction``);
 - ``inletVelocity2x``, ``inletVelocity3x``: ``air/inletVelocity`` x 2 and x 3 (exit
-  Mach ~0.8 and ~1.1);
+  Mach 0.76 and 1.14, refused above ``air/maxExitMach``);
 - ``longRun``: ``run/endTime`` = 1 s.
 
 Before any compute each case goes through the checks `PRE_RUN_CHECKS`
-(``python -m casesetup <verb> CASE``, the same the Allrun runs first); a check that
-exits non-zero refuses the case, and its ``error:`` line (parameter, value and limit) is
-the case's message. ``--check VERB ...`` replaces the list (e.g. one ``check`` verb
-that runs every check). A case that passes is run (its Allrun) and judged (`judge`):
+(``python -m casesetup <check> CASE``: ``check --run coupled``, every parameter the run
+uses, the same the Allrun runs first, then ``dem-variables``); a check that exits
+non-zero refuses the case, and its ``error:`` line (parameter, value and limit) is the
+case's message. ``--check "VERB ARGS" ...`` replaces the list (e.g. the single checks
+``check-timestep``, ``check-coupling``). A case that passes is run (its Allrun) and
+judged (`judge`):
 
 - it ended cleanly (Allrun status 0: no NaN stop, no Courant stop);
 - no NaN or Inf in any particle snapshot (the reader refuses them) or coupling log line;
@@ -41,6 +43,7 @@ import copy
 import csv
 import io
 import json
+import shlex
 import subprocess
 import sys
 from collections.abc import Sequence
@@ -58,8 +61,10 @@ from studies.ladder import dem_step_parameters, end_time_parameters
 from studies.plan import Level, Study, plan_study
 from studies.runner import run_environment, run_level
 
-# The checks before compute, in order: python -m casesetup <verb> CASE_DIR.
-PRE_RUN_CHECKS = ("dem-variables", "check-timestep", "check-coupling")
+# The checks before compute, in order: python -m casesetup <check> CASE_DIR, with {np}
+# replaced by the run's ranks; the one check of every parameter a coupled run uses (the
+# same the Allrun's runCheck runs), then the DEM variables (the insertion plan).
+PRE_RUN_CHECKS = ("check --run coupled --np {np}", "dem-variables")
 
 CASE_NAMES = (
     "stiffContacts",
@@ -159,15 +164,16 @@ def plan_suite(
         output,
         levels,
         {lv.name: backend.allrun_command() for lv in levels},
-        options={"checks": list(checks), "backend": backend.name},
+        options={"checks": list(checks), "backend": backend.name, "np": backend.np},
     )
 
 
-def run_checks(level_dir: Path, checks: Sequence[str]) -> tuple[str | None, str]:
+def run_checks(level_dir: Path, checks: Sequence[str], np: int = 1) -> tuple[str | None, str]:
     """Run the pre-run checks in order; the first that refuses, and its message."""
-    for verb in checks:
+    for check in checks:
+        verb, *options = shlex.split(check.format(np=np))
         proc = subprocess.run(
-            [sys.executable, "-m", "casesetup", verb, str(level_dir)],
+            [sys.executable, "-m", "casesetup", verb, str(level_dir), *options],
             capture_output=True,
             text=True,
             env=run_environment(),
@@ -175,7 +181,7 @@ def run_checks(level_dir: Path, checks: Sequence[str]) -> tuple[str | None, str]
         if proc.returncode != 0:
             lines = (proc.stderr or proc.stdout).strip().splitlines()
             errors = [line for line in lines if line.startswith("error:")]
-            return verb, "\n".join(errors or lines[-5:])
+            return check.format(np=np), "\n".join(errors or lines[-5:])
     return None, ""
 
 
@@ -198,7 +204,9 @@ def run_case(study: Study, name: str, rerun: bool = False, nice: int = 0) -> dic
         "parameters": level.parameters,
         "checked": datetime.now(UTC).isoformat(timespec="seconds"),
     }
-    check, message = run_checks(level_dir, study.options.get("checks", PRE_RUN_CHECKS))
+    check, message = run_checks(
+        level_dir, study.options.get("checks", PRE_RUN_CHECKS), int(study.options.get("np", 1))
+    )
     if check is not None:
         data.update(outcome="refused", check=check, message=message)
         _write(path, data)
