@@ -38,7 +38,14 @@ NAMES = {
     "ROLLING_EPSD2": "epsd2",
     "SURFACE_DEFAULT": "default",
     "SURFACE_EVENTS": "events",
+    # seed 000's linear family (docs/seed000.md)
+    "HOOKE_SERIES": "hooke/series",
+    "TANGENTIAL_HISTORY_SERIES": "history/series",
+    "COHESION_CONTACT_BOND": "contact_bond",
+    "ROLLING_OFF": "off",
 }
+# Cohesion models that bond particles only: the wall takes the same model without them.
+PAIR_ONLY = {"COHESION_CONTACT_BOND"}
 
 
 def model_words(normal: str, tangential: str, cohesion: str, rolling: str, surface: str) -> str:
@@ -71,10 +78,12 @@ def test_combination_is_precompiled(tmp_path: Path, combo: tuple[str, ...]) -> N
     floor = tmp_path / "floor.stl"
     write_plane(floor, [-0.04, 0, -0.04], [0, 0, 0.08], [0.08, 0, 0], 2, 2)
     words = model_words(*combo)
+    normal, tangential, cohesion, rolling, surface = combo
+    wall_cohesion = "COHESION_OFF" if cohesion in PAIR_ONLY else cohesion
     variables = {
         "wallFile": floor,
         "pairModel": words,
-        "wallModel": words,
+        "wallModel": model_words(normal, tangential, wall_cohesion, rolling, surface),
         "eventsPrefix": tmp_path / "ev",
     }
     log = liggghts("in.modelCombination", variables, tmp_path)
