@@ -12,20 +12,20 @@
     with the accelerator.
 
     Formation: the first step of a contact (the spheres touch) of two types
-    whose contactBondFormation entry is 1. Breakage: in tension when the
-    tensile normal force -Fn reaches S_n A f_s(age) (checked here, after
-    the normal model), in shear when the shear force reaches S_t A f_s(age)
-    (checked by the tangential model, which computes it); A = pi
-    min(R_i, R_j)^2, f_s the accelerator law (series_contact_params.h), age
-    the time since formation. A broken bond stays broken while the spheres
+    whose contactBondFormation entry is 1. Breakage ("these two springs have
+    specified shear and tensile normal strengths"): when the tension of the
+    normal spring reaches S_n A f_s(age), or the shear spring's force S_t A
+    f_s(age); each is checked by the model that computes that spring (the
+    dashpots are not part of the bond); A = pi min(R_i, R_j)^2, f_s the
+    accelerator law (series_contact_params.h), age the time since formation. A broken bond stays broken while the spheres
     touch; once they have separated the contact is over, and a new contact
     may bond again. Pairs only: mesh walls do not bond (the seed's target
     wall is made of particles).
 
     Material tables (fix property/global): contactBondFormation,
-    contactBondNormalStrength, contactBondShearStrength (peratomtypepair),
-    acceleratorStrengthGain, acceleratorTime (scalar); ballModulus for the
-    contact distance. History: contactBondState (0 none, 1 intact,
+    contactBondNormalStrength, contactBondShearStrength, ballModulus and
+    the accelerator's gains for the contact distance that keeps stretched
+    bonds in the neighbour lists. History: contactBondState (0 none, 1 intact,
     2 broken), contactBondFormationTime.
 
     SPDX-License-Identifier: GPL-3.0-or-later
@@ -55,7 +55,7 @@ namespace ContactModels
         CohesionModelBase(lmp, hsetup, cmb),
         isWall_(cmb->is_wall()),
         formation_(NULL), strengthN_(NULL), strengthS_(NULL), modulus_(NULL),
-        strengthGain_(0.0), acceleratorTime_(1.0)
+        strengthGain_(0.0), stiffnessGain_(0.0)
     {
         offset_ = hsetup->add_history_value(SERIES_CONTACT::Bond::STATE_NAME, "0");
         hsetup->add_history_value("contactBondFormationTime", "0");
@@ -75,19 +75,20 @@ namespace ContactModels
         registry.registerProperty("contactBondNormalStrength", &SERIES_CONTACT::createContactBondNormalStrength);
         registry.registerProperty("contactBondShearStrength", &SERIES_CONTACT::createContactBondShearStrength);
         registry.registerProperty("acceleratorStrengthGain", &SERIES_CONTACT::createAcceleratorStrengthGain);
-        registry.registerProperty("acceleratorTime", &SERIES_CONTACT::createAcceleratorTime);
+        registry.registerProperty("acceleratorStiffnessGain", &SERIES_CONTACT::createAcceleratorStiffnessGain);
         registry.registerProperty("ballModulus", &SERIES_CONTACT::createBallModulus);
         registry.connect("contactBondFormation", formation_, caller);
         registry.connect("contactBondNormalStrength", strengthN_, caller);
         registry.connect("contactBondShearStrength", strengthS_, caller);
         registry.connect("acceleratorStrengthGain", strengthGain_, caller);
-        registry.connect("acceleratorTime", acceleratorTime_, caller);
+        registry.connect("acceleratorStiffnessGain", stiffnessGain_, caller);
         registry.connect("ballModulus", modulus_, caller);
 
         // A bonded pair must stay in the neighbour list, with its history, while it is
-        // stretched: up to the elongation at break, S A f / K <= 4 S f R_min / E_min for
-        // K >= (pi/4) E_min R_min (series_contact_params.h), i.e. (2 S f / E_min) of the
-        // radius sum; twice that for the dashpot's share (contact distance = factor x radsum).
+        // stretched: up to the elongation at break, S A f_s / (K f_k) <= 4 S R_min / E_min
+        // f_s / f_k for K >= (pi/4) E_min R_min (series_contact_params.h), i.e. 2 S / E_min
+        // of the radius sum times max(1, (1 + a_s) / (1 + a_k)), the largest ratio of the
+        // accelerator's factors; twice that as a margin (contact distance = factor x radsum).
         const int n = registry.max_type();
         double ratio = 0.0;
         for (int a = 1; a <= n; a++)
@@ -95,7 +96,8 @@ namespace ContactModels
                 if (formation_[a][b] != 0.0)
                     ratio = std::max(ratio, 2.0 * std::max(strengthN_[a][b], strengthS_[a][b]) /
                                                 std::min(modulus_[a], modulus_[b]));
-        neighbor->register_contact_dist_factor(1.0 + 2.0 * ratio * (1.0 + strengthGain_));
+        const double growth = std::max(1.0, (1.0 + strengthGain_) / (1.0 + stiffnessGain_));
+        neighbor->register_contact_dist_factor(1.0 + 2.0 * ratio * growth);
     }
 
     void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -114,20 +116,16 @@ namespace ContactModels
                 h[Bond::STATE] = Bond::INTACT;
                 h[Bond::FORMATION_TIME] = update->get_cur_time();
             }
-            else
-                checkTension(sidata, h);
         }
         markContact(sidata.contact_flags, h[Bond::STATE] != Bond::NONE);
     }
 
-    // the normal model has filled sidata for a separated bonded pair (and applied its force)
+    // after the normal model, which has acted on (or broken) a separated bonded pair
     void surfacesClose(SurfacesCloseData & scdata, ForceData &, ForceData &)
     {
         using namespace SERIES_CONTACT;
         double * const h = scdata.contact_history ? &scdata.contact_history[offset_] : NULL;
         if (!h) return;
-        if (h[Bond::STATE] == Bond::INTACT && scdata.computeflag && scdata.shearupdate)
-            checkTension(static_cast<SurfacesIntersectData &>(scdata), h);
         if (h[Bond::STATE] != Bond::INTACT)
         {
             // separated and not bonded: this contact is over
@@ -142,17 +140,7 @@ namespace ContactModels
     int offset_;
     double **formation_, **strengthN_, **strengthS_;
     double *modulus_;
-    double strengthGain_, acceleratorTime_;
-
-    void checkTension(const SurfacesIntersectData & sd, double *h) const
-    {
-        using namespace SERIES_CONTACT;
-        if (h[Bond::STATE] != Bond::INTACT) return;
-        const double age = update->get_cur_time() - h[Bond::FORMATION_TIME];
-        const double limit = strengthN_[sd.itype][sd.jtype] * bondArea(sd.radi, sd.radj) *
-                             accelerator(strengthGain_, acceleratorTime_, age);
-        if (-sd.Fn >= limit) h[Bond::STATE] = Bond::BROKEN;
-    }
+    double strengthGain_, stiffnessGain_;
 
     static void markContact(int *flags, bool keep)
     {

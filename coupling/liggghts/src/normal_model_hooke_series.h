@@ -14,8 +14,10 @@
     and never pushes the balls apart by itself. No tension (the slip model's "no normal strength
     in tension", seed 000 section 2.1(2)): Fn = max(Fn, 0) unless the
     contact bond of cohesion model "contact_bond" is intact; then the
-    contact carries tension also after the spheres have separated, and its
-    stiffness is K_n f_k(bond age). Setting no_tension off keeps the
+    contact carries tension also after the spheres have separated, its
+    stiffness is K_n f_k(bond age), and the bond breaks when the tension of
+    this spring (the bond's normal spring, section 2.1(3); the dashpot is not
+    part of it) reaches S_n A f_s(age). Setting no_tension off keeps the
     attraction of the dashpot in unbonded contacts (the textbook linear
     dashpot, for verification).
     Sets kn, kt (K_s = the series shear stiffness, eq. 4), gamman, gammat
@@ -23,7 +25,8 @@
 
     Material tables (fix property/global): ballModulus, ballShearRatio
     (peratomtype), normalDampingRatio, shearDampingRatio (peratomtypepair);
-    with contact_bond also acceleratorStiffnessGain, acceleratorTime.
+    with contact_bond also contactBondNormalStrength, acceleratorStiffnessGain,
+    acceleratorStrengthGain, acceleratorTime.
     History: seriesNormalSpring, seriesPreviousOverlap, seriesNormalForce.
 
     SPDX-License-Identifier: GPL-3.0-or-later
@@ -54,8 +57,8 @@ namespace ContactModels
         NormalModelBase(lmp, hsetup, cmb),
         isWall_(cmb->is_wall()),
         noTension_(true),
-        modulus_(NULL), shearRatio_(NULL), betaN_(NULL), betaT_(NULL),
-        stiffnessGain_(0.0), acceleratorTime_(1.0),
+        modulus_(NULL), shearRatio_(NULL), betaN_(NULL), betaT_(NULL), strengthN_(NULL),
+        stiffnessGain_(0.0), strengthGain_(0.0), acceleratorTime_(1.0),
         bondStateOffset_(-1),
         freezeBit_(0)
     {
@@ -84,9 +87,13 @@ namespace ContactModels
         registry.connect("shearDampingRatio", betaT_, caller);
         if (bondStateOffset_ >= 0)
         {
+            registry.registerProperty("contactBondNormalStrength", &SERIES_CONTACT::createContactBondNormalStrength);
             registry.registerProperty("acceleratorStiffnessGain", &SERIES_CONTACT::createAcceleratorStiffnessGain);
+            registry.registerProperty("acceleratorStrengthGain", &SERIES_CONTACT::createAcceleratorStrengthGain);
             registry.registerProperty("acceleratorTime", &SERIES_CONTACT::createAcceleratorTime);
+            registry.connect("contactBondNormalStrength", strengthN_, caller);
             registry.connect("acceleratorStiffnessGain", stiffnessGain_, caller);
+            registry.connect("acceleratorStrengthGain", strengthGain_, caller);
             registry.connect("acceleratorTime", acceleratorTime_, caller);
         }
         if (force->cg_active()) error->cg(FLERR, caller);
@@ -98,7 +105,7 @@ namespace ContactModels
     void surfacesIntersect(SurfacesIntersectData & sidata, ForceData & i_forces, ForceData & j_forces)
     {
         if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
-        apply(sidata, i_forces, j_forces);
+        apply(sidata, i_forces, j_forces, false);
     }
 
     // a bonded pair stays in contact after its spheres separate; any other ends here
@@ -106,17 +113,19 @@ namespace ContactModels
     {
         double * const h = scdata.contact_history;
         if (!h) return;
-        if (scdata.is_wall || !SERIES_CONTACT::bondIntact(h, bondStateOffset_))
+        if (!scdata.is_wall && SERIES_CONTACT::bondIntact(h, bondStateOffset_))
         {
-            h[offset_ + SPRING] = h[offset_ + PREVIOUS_OVERLAP] = h[offset_ + FORCE] = 0.0;
-            if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
-            return;
+            SurfacesIntersectData & sidata = static_cast<SurfacesIntersectData &>(scdata);
+            SERIES_CONTACT::separatedKinematics(lmp, sidata, freezeBit_);
+            if (apply(sidata, i_forces, j_forces, true))
+            {
+                if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_NORMAL_MODEL;
+                scdata.has_force_update = true;
+                return;
+            }
         }
-        SurfacesIntersectData & sidata = static_cast<SurfacesIntersectData &>(scdata);
-        SERIES_CONTACT::separatedKinematics(lmp, sidata, freezeBit_);
-        if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_NORMAL_MODEL;
-        apply(sidata, i_forces, j_forces);
-        scdata.has_force_update = true;
+        h[offset_ + SPRING] = h[offset_ + PREVIOUS_OVERLAP] = h[offset_ + FORCE] = 0.0;
+        if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
     }
 
     void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -127,33 +136,51 @@ namespace ContactModels
     bool noTension_;
     int offset_;
     double *modulus_, *shearRatio_;
-    double **betaN_, **betaT_;
-    double stiffnessGain_, acceleratorTime_;
+    double **betaN_, **betaT_, **strengthN_;
+    double stiffnessGain_, strengthGain_, acceleratorTime_;
     int bondStateOffset_;
     int freezeBit_;
 
-    void apply(SurfacesIntersectData & sd, ForceData & i_forces, ForceData & j_forces)
+    // apply the normal force; false when the bond of a separated pair broke (no force)
+    bool apply(SurfacesIntersectData & sd, ForceData & i_forces, ForceData & j_forces, bool separated)
     {
         using namespace SERIES_CONTACT;
+        const bool update_history = sd.computeflag && sd.shearupdate;
         const int a = sd.itype, b = sd.jtype;
         const double kiN = ballStiffness(modulus_[a], sd.radi);
         const double kjN = isWall_ ? -1.0 : ballStiffness(modulus_[b], sd.radj);
         double Kn = seriesStiffness(kiN, kjN);
         double Ks = seriesStiffness(shearRatio_[a] * kiN, isWall_ ? -1.0 : shearRatio_[b] * kjN);
         double * const h = &sd.contact_history[offset_];
-        const bool bonded = bondIntact(sd.contact_history, bondStateOffset_);
+        bool bonded = bondIntact(sd.contact_history, bondStateOffset_);
+        double spring = Kn * sd.deltan;  // secant (eq. 3)
         if (bonded)
         {
-            const double age = update->get_cur_time() - sd.contact_history[bondStateOffset_ + Bond::FORMATION_TIME];
+            // incremental while bonded: new deformation at the current (stiffened) stiffness
+            double * const bond = &sd.contact_history[bondStateOffset_];
+            const double age = update->get_cur_time() - bond[Bond::FORMATION_TIME];
             const double f = accelerator(stiffnessGain_, acceleratorTime_, age);
-            Kn *= f;
-            Ks *= f;
+            const double incremental = h[SPRING] + f * Kn * (sd.deltan - h[PREVIOUS_OVERLAP]);
+            const double strength = strengthN_[a][b] * bondArea(sd.radi, sd.radj) *
+                                    accelerator(strengthGain_, acceleratorTime_, age);
+            if (update_history && -incremental >= strength)
+            {
+                // the bond's normal spring reached its tensile strength
+                bond[Bond::STATE] = Bond::BROKEN;
+                bonded = false;
+                if (separated) return false;
+            }
+            else
+            {
+                Kn *= f;
+                Ks *= f;
+                spring = incremental;
+            }
         }
-        // incremental while bonded (new deformation at the current stiffness), else secant
-        const double spring = bonded ? h[SPRING] + Kn * (sd.deltan - h[PREVIOUS_OVERLAP]) : Kn * sd.deltan;
-        double Fn = spring - 2.0 * betaN_[a][b] * sqrt(sd.meff * Kn) * sd.vn;
+        const double gamman = 2.0 * betaN_[a][b] * sqrt(sd.meff * Kn);
+        double Fn = spring - gamman * sd.vn;
         if (!bonded && noTension_ && Fn < 0.0) Fn = 0.0;
-        if (sd.computeflag && sd.shearupdate)
+        if (update_history)
         {
             h[SPRING] = spring;
             h[PREVIOUS_OVERLAP] = sd.deltan;
@@ -162,12 +189,13 @@ namespace ContactModels
         sd.Fn = Fn;
         sd.kn = Kn;
         sd.kt = Ks;
-        sd.gamman = 2.0 * betaN_[a][b] * sqrt(sd.meff * Kn);
+        sd.gamman = gamman;
         sd.gammat = 2.0 * betaT_[a][b] * sqrt(sd.meff * Ks);
 
         const double ratio = isWall_ ? sd.area_ratio : 1.0;
         vectorAddMultiple3D(i_forces.delta_F, Fn * ratio, sd.en, i_forces.delta_F);
         if (!isWall_) vectorAddMultiple3D(j_forces.delta_F, -Fn, sd.en, j_forces.delta_F);
+        return true;
     }
   };
 }

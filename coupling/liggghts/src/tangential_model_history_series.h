@@ -11,8 +11,9 @@
     dashpot is off while it slides (as LIGGGHTS's "history" and PFC's
     viscous damping do). While the contact bond of cohesion model
     "contact_bond" is intact there is no slip (section 2.1(3)); the bond
-    breaks in shear when |Fs| reaches S_t A f_s(age) (this model computes
-    Fs, so it checks that strength), and slip applies from that step on.
+    breaks in shear when the shear spring's force reaches S_t A f_s(age)
+    (this model computes it, so it checks that strength; the dashpot is not
+    part of the bond), and slip applies from that step on.
     A bonded pair keeps its shear spring after its spheres have separated.
 
     Material tables (fix property/global): coefficientFriction
@@ -130,7 +131,7 @@ namespace ContactModels
             const double age = update->get_cur_time() - bond[Bond::FORMATION_TIME];
             const double limit = strengthS_[sd.itype][sd.jtype] * bondArea(sd.radi, sd.radj) *
                                  accelerator(strengthGain_, acceleratorTime_, age);
-            if (vectorMag3D(Ft) >= limit)
+            if (vectorMag3D(spring) >= limit)
             {
                 bond[Bond::STATE] = Bond::BROKEN;
                 bonded = false;
