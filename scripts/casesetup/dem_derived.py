@@ -16,6 +16,8 @@ insertion (``particles/massRate``, ``geometry``), see :mod:`casesetup.insertion`
 slump test (``slump``), see :mod:`casesetup.slump`
     ``slumpCone_*`` (the cone at the case's level, lift speed and steps) and the DEM box
     ``demDomain_*`` around the floor and the lifted cone.
+seed 000's shooting scene (``shooting``), see :mod:`casesetup.shooting.variables`
+    ``shooting_*`` (velocity, segments, steps, target) and the DEM box ``demDomain_*``.
 time-step guard (``timestepGuard``), see :mod:`casesetup.timestep_guard`
     ``timestepGuard_safeStep``, ``timestepGuard_impactSpeed`` (the speed used).
 """
@@ -28,6 +30,7 @@ from casesetup import contact_theory as ct
 from casesetup import slump
 from casesetup.insertion import insertion_plan
 from casesetup.parameters import CaseParameters
+from casesetup.shooting.variables import derived_variables as shooting_variables
 from casesetup.timestep_guard import timestep_limits
 
 
@@ -73,6 +76,8 @@ def derived_variables(params: CaseParameters) -> dict[str, float]:
         out.update(_insertion(params))
     if params.has("slump"):
         out.update(slump.derived_variables(params))
+    if params.has("shooting"):
+        out.update(shooting_variables(params))
     if params.has("timestepGuard"):
         check = timestep_limits(params)
         out["timestepGuard_safeStep"] = check.safe_step

@@ -1,0 +1,64 @@
+"""Command line: ``python -m casesetup.shooting <command> CASE_DIR``.
+
+Commands
+--------
+check CASE_DIR
+    Print the shooting plan and the time-step check (:mod:`.contacts`); exit 3 if the
+    step is unsafe.
+prepare CASE_DIR
+    ``check``, then write ``DEM/contactTables.lmp`` (the contact family's tables) and
+    ``DEM/shooting/`` (target wall, segments, ``segments.json``; :mod:`.particles`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from casesetup.errors import ParameterError
+from casesetup.liggghts_variables import write_atomic
+from casesetup.parameters import load_parameters
+from casesetup.shooting.contacts import check_time_step, contact_tables
+from casesetup.shooting.particles import write_particles
+from casesetup.shooting.plan import shooting_plan
+
+EXIT_BAD_INPUT = 2
+EXIT_UNSAFE_STEP = 3
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m casesetup.shooting")
+    sub = parser.add_subparsers(dest="command", required=True)
+    for name, text in (
+        ("check", "print the shooting plan and check the time step"),
+        ("prepare", "check, then write the contact tables and the particle data files"),
+    ):
+        sub.add_parser(name, help=text).add_argument("case", type=Path)
+    args = parser.parse_args(argv)
+    try:
+        params = load_parameters(args.case)
+        print(shooting_plan(params).summary())
+        check = check_time_step(params)
+        print(check.report())
+        if not check.ok:
+            print(f"error: {params.source}: {check.refusal()}", file=sys.stderr)
+            return EXIT_UNSAFE_STEP
+        if args.command == "prepare":
+            tables = args.case / "DEM" / "contactTables.lmp"
+            header = f"# Generated from {params.source.name} by casesetup.shooting; do not edit.\n"
+            write_atomic(tables, header + contact_tables(params).lammps())
+            manifest = write_particles(params, args.case)
+            print(
+                f"wrote {tables} and {args.case / 'DEM' / 'shooting'}: {manifest['targetBalls']} "
+                f"target balls, {len(manifest['segments'])} segments, "
+                f"{sum(s['particles'] for s in manifest['segments'])} particles"
+            )
+    except (ParameterError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
