@@ -18,6 +18,7 @@ from postprocessing.sections.deposit_section import deposit_section
 from postprocessing.sections.particles_section import particles_section
 from postprocessing.sections.rebound_section import rebound_section
 from postprocessing.sections.run_section import run_section
+from postprocessing.sections.shooting_section import shooting_section
 
 __all__ = [
     "SECTIONS",
@@ -35,4 +36,5 @@ SECTIONS: tuple[tuple[str, Callable[[RunData, Path], Section]], ...] = (
     ("collisions", collisions_section),
     ("rebound", rebound_section),
     ("deposit", deposit_section),
+    ("shooting", shooting_section),
 )
