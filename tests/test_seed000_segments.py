@@ -12,7 +12,8 @@
 - In LIGGGHTS (a short scene, wall at 0.3 m): each segment is read once the previous one
   has left the nozzle volume (no particle in it at any insertion, DEM/post/shooting/
   segments.dat), the mass in the domain is the segments' mass until the first particle
-  reaches the wall, and its rate over 10 segments is Q rho_c within 1 %.
+  reaches the wall, and its rate over 10 segments is Q rho_c within 1 %; the report's
+  shooting section of that run accounts for the inserted and the arrived mass.
 """
 
 from __future__ import annotations
@@ -156,6 +157,19 @@ def test_segments_in_liggghts(tmp_path: Path) -> None:
         assert mass == pytest.approx(cumulative[k - 1], rel=1e-6)  # dump precision
     rate = cumulative[-1] / (10 * plan.segment_period)
     assert rate == pytest.approx(plan.mass_rate, rel=0.01)
+
+    # the report reads the run: its shooting section accounts for every gram
+    run(["python", "-m", "postprocessing", "report", "."], case)
+    metrics = json.loads((case / "report" / "metrics.json").read_text())
+    assert "shooting" in metrics["sections"]
+    shot = metrics["shooting"]
+    assert sum(shot["insertedMass"].values()) == pytest.approx(cumulative[-1], rel=1e-12)
+    assert shot["massLeft"] == pytest.approx(cumulative[-1] - balance[-1, 1], abs=1e-9)
+    final = shot["final"]["total"]
+    assert 0 < final["arrived"] <= cumulative[-1] * (1 + 1e-5)  # dumps: 6 digits
+    parts = final["rebounded"] + final["deposited"] + final["fell"] + final["undecided"]
+    assert parts == pytest.approx(final["arrived"], rel=1e-9)
+    assert 0.0 <= shot["reboundRatio"]["total"] <= 1.0
 
 
 def test_prepare_refuses_an_unsafe_step(tmp_path: Path) -> None:
