@@ -113,13 +113,31 @@ class ShootingOutputs:
     def time_step(self) -> float:
         return self.params.scalar("dem/timeStep", gt=0)
 
+    @property
+    def last_step(self) -> int:
+        """The run's last DEM step (segments, then the settling steps)."""
+        plan = self.plan
+        return plan.segments * plan.segment_steps + plan.settle_steps
+
     @cached_property
     def frames(self) -> list[Frame]:
-        """Every output step that has both dumps, in step order."""
+        """Every output step that has both dumps, in step order.
+
+        Raises
+        ------
+        CorruptInputError
+            A dump is from a later step than this run has (left by another run).
+        """
         contacts = {read_dump(p).step: p for p in self.contact_paths}
         frames = []
         for path in self.zone_paths:
             zone = read_dump(path)
+            if zone.step > self.last_step:
+                raise CorruptInputError(
+                    path,
+                    f"step {zone.step} is after this run's last step {self.last_step}: left "
+                    "by another run (run the case's Allclean, then Allrun)",
+                )
             contact_path = contacts.get(zone.step)
             if contact_path is None:
                 continue

@@ -88,13 +88,14 @@ def deposit_history(
 
 
 def sweep(
-    distance: Sequence[tuple[float, dict[str | None, float]]],
-    pressure: Sequence[tuple[float, dict[str | None, float]]],
+    distance: Sequence[tuple[float, dict]],
+    pressure: Sequence[tuple[float, dict]],
     paper_distance: Sequence[tuple[float, float, str]],
     path: Path,
     note: str = "",
 ) -> None:
-    """Rebound ratio against shooting distance and against pressure, seed 000's beside."""
+    """Rebound ratio against shooting distance and against pressure (points with
+    ``rebound`` and ``reboundError`` by kind), seed 000's values beside."""
     fig, (left, right) = _axes(2)
     for ax, points, scale, xlabel in (
         (left, distance, 1.0, "shooting distance [m]"),
@@ -103,12 +104,15 @@ def sweep(
         xs = [x * scale for x, _ in points]
         for kind in (None, "mortar", "aggregate"):
             label, color, style = KIND_STYLE[kind]
-            ax.plot(
+            key = label
+            ax.errorbar(
                 xs,
-                [r[kind] for _, r in points],
+                [p["rebound"][key] for _, p in points],
+                yerr=[p["reboundError"][key] for _, p in points],
                 color=color,
                 linestyle=style,
                 marker="o",
+                capsize=3,
                 label=f"ours, {label}",
             )
         ax.set_xlabel(xlabel)
@@ -116,7 +120,7 @@ def sweep(
         ax.set_ylim(0, 1.05)
     for d, r, _ in paper_distance:
         left.plot([d], [r], **PAPER_STYLE)
-    left.plot([], [], **PAPER_STYLE, label="seed 000 (Figs. 7-8)")
+    left.plot([], [], **PAPER_STYLE, label="seed 000 (Figs. 7-8); 2.5 m: 'higher again'")
     left.set_title("0.35 MPa" + (f"; {note}" if note else ""), fontsize=9)
     right.set_title("1.5 m; seed 000 Fig. 11: rebound grows with pressure", fontsize=9)
     left.legend(fontsize=7)
