@@ -20,6 +20,7 @@ from postprocessing.sections.momentum_section import momentum_section
 from postprocessing.sections.particles_section import particles_section
 from postprocessing.sections.rebound_section import rebound_section
 from postprocessing.sections.run_section import run_section
+from postprocessing.sections.shooting_section import shooting_section
 
 __all__ = [
     "SECTIONS",
@@ -39,4 +40,5 @@ SECTIONS: tuple[tuple[str, Callable[[RunData, Path], Section]], ...] = (
     ("deposit", deposit_section),
     ("momentum", momentum_section),
     ("fidelity", fidelity_section),
+    ("shooting", shooting_section),
 )
