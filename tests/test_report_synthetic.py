@@ -164,7 +164,8 @@ def test_report_of_a_synthetic_coupled_run(tmp_path) -> None:
     metrics = json.loads((report / "metrics.json").read_text())
     assert metrics["format"] == "shotcrete-report"
     assert metrics["sections"] == ["run", "particles", "collisions", "rebound", "deposit"]
-    assert list(metrics["skipped"]) == ["air", "momentum", "fidelity"]  # no air, no study
+    # no air, no study, not the seed-000 shooting scene
+    assert list(metrics["skipped"]) == ["air", "momentum", "fidelity", "shooting"]
     assert metrics["caseParameters"]["geometry/wallDistance"] == 1.2
     assert metrics["run"]["inputs"]["snapshots"] == 15
     assert metrics["run"]["inputs"]["eventFiles"] == ["events.0.bin", "events.1.bin"]
