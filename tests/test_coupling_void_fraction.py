@@ -3,13 +3,17 @@ particle size (SPEC section 5).
 
 The same fixed cloud of 201 spheres of 8 mm (same LIGGGHTS seed) is put on two meshes
 of 5 mm and 3 mm cells; the solver writes voidFraction after one step. Reference: the
-void fraction on the other mesh, trilinearly interpolated to the coarse cell centres.
-Tolerance 5 % (issue), relative, everywhere, with the case's smoothing length of three
-particle diameters. With a length of one diameter the comparison must fail (a check
-that the test can fail); without spreading (smoothing none) the solver must refuse the
-run, since the raw solid volume of an 8 mm sphere is 2-20 times a 3-5 mm cell. The
-total solid volume (integral of 1 - alpha) must equal the particle volume on both
-meshes (conservative smoothing, unclipped here), to solver tolerance.
+solid fraction 1 - alpha on the other mesh (what the smoothing spreads), trilinearly
+interpolated to the coarse cell centres. Tolerance 5 % of the peak solid fraction
+(issue), everywhere, with the case's smoothing length of three particle diameters
+(measured 1.7 %, two implicit passes of L^2/2: the one-pass kernel of 3-D diffusion is
+singular at the particle, e^(-r/L)/(4 pi L^2 r), and its value in the particle's cell
+grows as 1/h: 15 % here, docs/coupling.md). With a length of one diameter the comparison
+must fail (a check that the test can fail; measured 19 %); without spreading
+(smoothing none) the solver must refuse the run, since the raw solid volume of an 8 mm
+sphere is 2-20 times a 3-5 mm cell. The total solid volume (integral of 1 - alpha) must
+equal the particle volume on both meshes (conservative smoothing, unclipped here), to
+round-off (the smoothing corrects what its inexact solves miss).
 """
 
 from __future__ import annotations
@@ -58,12 +62,13 @@ def test_void_fraction_mesh_independent(case_copy, length_in_diameters: int) -> 
     assert load_parameters(coarse).scalar("dem/diameter") == 0.008
 
     a_coarse, a_fine = void_fraction(coarse), void_fraction(fine)
+    s_coarse, s_fine = 1 - a_coarse, 1 - a_fine
     xf = centres(size, 40)
-    interp = RegularGridInterpolator((xf, xf, xf), a_fine, bounds_error=False, fill_value=None)
+    interp = RegularGridInterpolator((xf, xf, xf), s_fine, bounds_error=False, fill_value=None)
     xc = centres(size, 24)
     grid = np.stack(np.meshgrid(xc, xc, xc, indexing="ij"), axis=-1).reshape(-1, 3)
-    a_fine_on_coarse = interp(grid).reshape(24, 24, 24)
-    worst = np.max(np.abs(a_fine_on_coarse / a_coarse - 1))
+    s_fine_on_coarse = interp(grid).reshape(24, 24, 24)
+    worst = np.max(np.abs(s_fine_on_coarse - s_coarse)) / s_coarse.max()
 
     if length_in_diameters == 1:
         assert worst > 0.05, "a one-diameter kernel should still depend on the mesh"
@@ -75,4 +80,4 @@ def test_void_fraction_mesh_independent(case_copy, length_in_diameters: int) -> 
     particle_volume = log[-1, 1] * math.pi * d**3 / 6
     for case, alpha, n in ((coarse, a_coarse, 24), (fine, a_fine, 40)):
         solid_volume = np.sum(1 - alpha) * (size / n) ** 3
-        assert solid_volume == pytest.approx(particle_volume, rel=1e-6), case.name
+        assert solid_volume == pytest.approx(particle_volume, rel=1e-9), case.name

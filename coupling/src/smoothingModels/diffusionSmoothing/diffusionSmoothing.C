@@ -5,21 +5,11 @@
 
 #include "diffusionSmoothing.H"
 #include "fvm.H"
-#include "fvc.H"
-#include "fvMatrices.H"
 #include "zeroGradientFvPatchFields.H"
 #include "laplacianScheme.H"
 #include "surfaceFields.H"
 #include "IStringStream.H"
 #include "addToRunTimeSelectionTable.H"
-
-namespace
-{
-    Foam::label sumIterations(const Foam::label n) { return n; }
-
-    template<class Cmpts>
-    Foam::label sumIterations(const Cmpts& n) { return Foam::cmptSum(n); }
-}
 
 namespace Foam
 {
@@ -38,7 +28,22 @@ Foam::smoothingModels::diffusionSmoothing::diffusionSmoothing
 )
 :
     smoothingModel(dict, mesh),
-    L_("smoothingLength", dimLength, dict)
+    L_("smoothingLength", dimLength, dict),
+    psi_
+    (
+        IOobject
+        (
+            "smoothing",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        dimensionedScalar("zero", dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    )
 {
     if (L_.value() <= 0)
     {
@@ -46,6 +51,109 @@ Foam::smoothingModels::diffusionSmoothing::diffusionSmoothing
             << "smoothingLength " << L_.value() << " must be > 0"
             << exit(FatalIOError);
     }
+
+    // The two-point (uncorrected) Laplacian, fixed here rather than taken from
+    // fvSchemes: an M-matrix, so the spread field stays >= 0. A non-orthogonal
+    // correction would be evaluated on the spiky unspread field (seen on the
+    // tetrahedral jet mesh: negative solid volume).
+    tmp<fv::laplacianScheme<scalar, scalar>> laplacian
+    (
+        fv::laplacianScheme<scalar, scalar>::New
+        (
+            mesh,
+            IStringStream("Gauss linear uncorrected")()
+        )
+    );
+    const surfaceScalarField L2
+    (
+        IOobject("smoothingLength2", mesh.time().timeName(), mesh),
+        mesh,
+        sqr(L_)/nPasses_
+    );
+    operator_.reset
+    (
+        new fvScalarMatrix
+        (
+            fvm::Sp(dimensionedScalar("one", dimless, 1.0), psi_)
+          - laplacian.ref().fvmLaplacian(L2, psi_)
+        )
+    );
+
+    // The boundary part of the diagonal, added once (fvMatrix::solve adds it
+    // for each solve and takes it off again)
+    fvScalarMatrix& A = operator_.ref();
+    scalarField& diag = A.diag();
+    forAll(A.internalCoeffs(), patchi)
+    {
+        const labelUList& cells = mesh.lduAddr().patchAddr(patchi);
+        const scalarField& coeffs = A.internalCoeffs()[patchi];
+        forAll(cells, facei)
+        {
+            diag[cells[facei]] += coeffs[facei];
+        }
+    }
+
+    interfaces_ = psi_.boundaryField().scalarInterfaces();
+    solver_ = lduMatrix::solver::New
+    (
+        "smoothing",
+        A,
+        A.boundaryCoeffs(),
+        A.internalCoeffs(),
+        interfaces_,
+        mesh.solverDict("smoothing")
+    );
+    if (mesh.solverDict("smoothing").getOrDefault<scalar>("relTol", 0) != 0)
+    {
+        FatalIOErrorInFunction(mesh.solverDict("smoothing"))
+            << "relTol must be 0 for the smoothing solves: the initial residual"
+            << " measures the change since the last step, not the field"
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::label Foam::smoothingModels::diffusionSmoothing::spreadComponent
+(
+    const word& key,
+    scalarField& phi
+)
+{
+    const scalarField& V = mesh_.V();
+    const scalar integral = gSum(V*phi);
+    if (gSumMag(phi) == 0)
+    {
+        return 0;   // all zero: so is the spread field
+    }
+
+    scalarField& x = psi_.primitiveFieldRef();
+    label nIter = 0;
+    for (label pass = 0; pass < nPasses_; ++pass)
+    {
+        const scalarField source(V*phi);
+        const word passKey(key + '_' + Foam::name(pass));
+        const auto last = lastResult_.cfind(passKey);
+        if (last.found() && (*last).size() == x.size())
+        {
+            x = *last;
+        }
+        else
+        {
+            x = 0;
+        }
+        nIter += solver_->solve(x, source).nIterations();
+        lastResult_.set(passKey, x);
+        phi = x;
+    }
+
+    // The integral an inexact solve misses, put back where the field is
+    const scalar missing = integral - gSum(V*phi);
+    const scalar weight = gSum(V*mag(phi));
+    if (weight > 0)
+    {
+        phi += (missing/weight)*mag(phi);
+    }
+    return nIter;
 }
 
 
@@ -53,52 +161,15 @@ template<class Type>
 Foam::label Foam::smoothingModels::diffusionSmoothing::spread
 (
     GeometricField<Type, fvPatchField, volMesh>& field
-) const
+)
 {
-    typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
-
-    // Zero gradient on every physical boundary (constraint patches such as
-    // processor and wedge keep their own type): no flux leaves the domain.
-    fieldType phiStar
-    (
-        IOobject(field.name() + "Smoothed", mesh_.time().timeName(), mesh_),
-        field,
-        zeroGradientFvPatchField<Type>::typeName
-    );
-    phiStar.correctBoundaryConditions();
-
-    // The two-point (uncorrected) Laplacian, fixed here rather than taken from
-    // fvSchemes: its matrix is an M-matrix, so the spread field stays >= 0, and
-    // the explicit flux form below uses exactly the operator that was solved. A
-    // non-orthogonal correction would be evaluated on the spiky unspread field
-    // and break both (seen on the tetrahedral jet mesh: negative solid volume).
-    tmp<fv::laplacianScheme<Type, scalar>> laplacian
-    (
-        fv::laplacianScheme<Type, scalar>::New
-        (
-            mesh_,
-            IStringStream("Gauss linear uncorrected")()
-        )
-    );
-    const surfaceScalarField L2
-    (
-        IOobject("smoothingLength2", mesh_.time().timeName(), mesh_),
-        mesh_,
-        sqr(L_)
-    );
-
-    fvMatrix<Type> smoothEqn
-    (
-        fvm::Sp(dimensionedScalar("one", dimless, 1.0), phiStar)
-      - laplacian.ref().fvmLaplacian(L2, phiStar)
-     ==
-        field
-    );
-    const label nIter =
-        sumIterations(smoothEqn.solve(mesh_.solver("smoothing")).nIterations());
-
-    field.primitiveFieldRef() +=
-        laplacian.ref().fvcLaplacian(L2, phiStar)().primitiveField();
+    label nIter = 0;
+    for (direction cmpt = 0; cmpt < pTraits<Type>::nComponents; ++cmpt)
+    {
+        scalarField phi(field.primitiveField().component(cmpt));
+        nIter += spreadComponent(field.name() + Foam::name(cmpt), phi);
+        field.primitiveFieldRef().replace(cmpt, phi);
+    }
     field.correctBoundaryConditions();
     return nIter;
 }
@@ -107,7 +178,7 @@ Foam::label Foam::smoothingModels::diffusionSmoothing::spread
 Foam::label Foam::smoothingModels::diffusionSmoothing::smooth
 (
     volScalarField& field
-) const
+)
 {
     return spread(field);
 }
@@ -116,7 +187,7 @@ Foam::label Foam::smoothingModels::diffusionSmoothing::smooth
 Foam::label Foam::smoothingModels::diffusionSmoothing::smooth
 (
     volVectorField& field
-) const
+)
 {
     return spread(field);
 }

@@ -35,8 +35,8 @@ public:
     noSmoothing(const dictionary& dict, const fvMesh& mesh);
 
     virtual scalar length() const { return 0; }
-    virtual label smooth(volScalarField&) const { return 0; }
-    virtual label smooth(volVectorField&) const { return 0; }
+    virtual label smooth(volScalarField&) { return 0; }
+    virtual label smooth(volVectorField&) { return 0; }
 };
 
 } // End namespace smoothingModels

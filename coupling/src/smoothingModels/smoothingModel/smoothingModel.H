@@ -75,8 +75,9 @@ public:
 
     //- Spread a per-unit-volume cell field in place, conserving its
     //  integral; returns the linear-solver iterations it took
-    virtual label smooth(volScalarField& field) const = 0;
-    virtual label smooth(volVectorField& field) const = 0;
+    //  (models may keep state between calls, e.g. initial guesses)
+    virtual label smooth(volScalarField& field) = 0;
+    virtual label smooth(volVectorField& field) = 0;
 };
 
 } // End namespace Foam
