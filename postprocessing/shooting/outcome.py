@@ -1,8 +1,8 @@
 """What became of every particle shot: arrival, deposit, rebound (docs/seed000.md 5).
 
 SPEC section 6's rebound, for a target made of particles, measured on the output steps
-(``run/outputInterval``) of the arrival zone Z: the box x >= L - d_z over the target square
-(L the target surface, d_z = ``report/arrivalZone``):
+(the level's ``outputInterval``) of the arrival zone Z: the box x >= L - d_z over the
+target square (L the target surface, d_z = ``report/arrivalZone``):
 
 - **deposit** at a step: the concrete particles joined to a target-wall ball through a
   chain of intact contact bonds (:func:`deposit_ids`);
@@ -22,8 +22,9 @@ sqrt(sum m_i^2 R (1 - R)) / sum m_i (particles taken as independent trials: the
 statistical part of the difference between two runs). The rebound ratio *by arrival time*
 of a bin is the fraction of the mass arriving in it that had rebounded by the end (the
 seed's "aggregate rebounds more at the start of shooting").
-A particle that enters and leaves Z between two output steps is missed; at 1 ms and
-<= 30 m/s it moves <= 30 mm per interval, less than a third of the zone's depth.
+A particle that enters and leaves Z between two output steps is missed; at <= 2 ms and
+<= 30 m/s it moves <= 60 mm per interval, less than the zone's depth, and it stops at
+the wall before it can leave.
 """
 
 from __future__ import annotations

@@ -6,7 +6,7 @@
 ``shooting_targetHalfWidth``, ``shooting_targetX`` (the wall balls' centre plane),
 ``shooting_backingX``, ``shooting_zoneX`` (the start of the arrival zone,
 ``report/arrivalZone`` in front of the target surface), ``shooting_outputSteps``
-(``run/outputInterval`` in steps), ``demDomain_xlo ... demDomain_zhi`` (the box),
+(the level's ``outputInterval`` in steps), ``demDomain_xlo ... demDomain_zhi`` (the box),
 ``gravity_magnitude`` is written by the common part.
 """
 
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from casesetup.parameters import CaseParameters
 from casesetup.shooting.mix import mix_from_parameters
-from casesetup.shooting.plan import shooting_plan
+from casesetup.shooting.plan import level_value, shooting_plan
 
 
 def derived_variables(params: CaseParameters) -> dict[str, float]:
@@ -34,7 +34,7 @@ def derived_variables(params: CaseParameters) -> dict[str, float]:
         "shooting_targetX": plan.distance + plan.target_ball_diameter / 2,
         "shooting_backingX": plan.distance + plan.target_ball_diameter,
         "shooting_zoneX": plan.distance - zone,
-        "shooting_outputSteps": max(1, round(params.scalar("run/outputInterval", gt=0) / dt)),
+        "shooting_outputSteps": max(1, round(level_value(params, "outputInterval") / dt)),
     }
     for name, value in zip(("xlo", "xhi", "ylo", "yhi", "zlo", "zhi"), plan.box, strict=True):
         out[f"demDomain_{name}"] = value
