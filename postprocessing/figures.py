@@ -27,7 +27,7 @@ if TYPE_CHECKING:
         SpeedProfile,
         SteadyJet,
     )
-    from postprocessing.rebound import ArrivalsRebounds, ReboundMetrics
+    from postprocessing.rebound import ArrivalsRebounds, FirstImpacts, ReboundMetrics
 
 PAPER_STYLE = {"color": "black", "marker": "*", "markersize": 11, "linestyle": "none"}
 
@@ -197,32 +197,33 @@ def centroid_line(line: CentroidLine, wall_distance: float, path: Path) -> None:
 
 
 def diffusion_cdf(angles: Mapping[str, DiffusionAngle], path: Path) -> None:
-    """Cumulative distribution of velocity-direction angles, with 95 % and seed 001's angles."""
-    fig, axes = _figure()
-    ax = axes[0]
-    for i, (name, result) in enumerate(angles.items()):
-        if result.count == 0:
-            continue
-        theta = np.sort(np.degrees(result.angles))
-        cdf = np.arange(1, theta.size + 1) / theta.size
-        (curve,) = ax.plot(
-            theta, cdf, label=f"{name}: half-angle {np.degrees(result.half_angle):.1f} deg"
+    """CDFs of velocity-direction angles (3-D and on XY), with 95 % and seed 001's angles."""
+    fig, axes = _figure(2)
+    for ax, projected in zip(axes, (False, True), strict=True):
+        for i, (name, result) in enumerate(angles.items()):
+            values = result.angles_xy if projected else result.angles
+            half = result.half_angle_xy if projected else result.half_angle
+            if values.size == 0 or half is None:
+                continue
+            theta = np.sort(np.degrees(values))
+            cdf = np.arange(1, theta.size + 1) / theta.size
+            (curve,) = ax.plot(theta, cdf, label=f"{name}: half-angle {np.degrees(half):.1f} deg")
+            ref = PAPER[f"particles.diffusionAngle.{name}"]
+            ax.axvline(
+                np.degrees(ref.value),
+                color=curve.get_color(),
+                ls=":",
+                label=f"paper: {name} {np.degrees(ref.value):g} deg (half or full?)",
+            )
+            ax.plot([np.degrees(half)], [0.95], "o", color=f"C{i}")
+        ax.axhline(0.95, color="grey", lw=1)
+        population = next(iter(angles.values())).population if angles else ""
+        ax.set(
+            xlabel="angle to the nozzle axis [deg]",
+            ylabel=f"fraction of directions ({population})",
+            title="Projected on XY" if projected else "3-D",
         )
-        ref = PAPER[f"particles.diffusionAngle.{name}"]
-        ax.axvline(
-            np.degrees(ref.value),
-            color=curve.get_color(),
-            ls=":",
-            label=f"paper: {name} {np.degrees(ref.value):g} deg (half or full?)",
-        )
-        ax.plot([np.degrees(result.half_angle)], [0.95], "o", color=f"C{i}")
-    ax.axhline(0.95, color="grey", lw=1)
-    ax.set(
-        xlabel="angle to the nozzle axis [deg]",
-        ylabel="fraction of free-jet particles",
-        title="Diffusion of velocity directions",
-    )
-    _legend(ax, 8)
+        _legend(ax, 8)
     _save(fig, path)
 
 
@@ -360,6 +361,53 @@ def speed_vs_size(
         xlabel="diameter [mm]",
         ylabel="peak of mean |v| along x [m/s]",
         title="Particle speed vs size",
+    )
+    _legend(ax, 8)
+    _save(fig, path)
+
+
+def momentum_budget(rows: Sequence[Mapping[str, float | None]], path: Path) -> None:
+    """Axial momentum flux of air, particles (and their incoming part), and the sum, along x."""
+    fig, axes = _figure()
+    ax = axes[0]
+    x = [r["x"] for r in rows]
+
+    def series(key: str) -> list[float]:
+        return [np.nan if r[key] is None else r[key] for r in rows]
+
+    air, part = np.array(series("airMomentumFlux")), np.array(series("particleMomentumFlux"))
+    ax.plot(x, air, "o-", label="air J_a")
+    ax.plot(x, part, "s-", label="particles J_p")
+    ax.plot(x, series("jetParticleMomentumFlux"), "s:", label="particles, incoming part")
+    ax.plot(x, air + part, "k--", label="J_a + J_p")
+    ax.set(xlabel="x [m]", ylabel="axial momentum flux [N]", title="Momentum budget of the jet")
+    _legend(ax, 8)
+    _save(fig, path)
+
+
+def impact_speed_vs_size(
+    impacts: FirstImpacts,
+    capture: tuple[Sequence[float], Sequence[float]] | None,
+    path: Path,
+) -> None:
+    """First sprayed-wall impacts: normal speed at contact against diameter, stuck or
+    rebounded, with the contact law's capture curve (the speed below which it stays)."""
+    fig, axes = _figure()
+    ax = axes[0]
+    rng = np.random.default_rng(0)  # spread the five size columns a little, for legibility
+    jitter = impacts.diameter * 1e3 + rng.uniform(-0.25, 0.25, impacts.diameter.size)
+    stuck = ~impacts.rebounded
+    ax.scatter(jitter[stuck], impacts.normal_speed[stuck], s=8, c="tab:green",
+               label=f"stuck ({int(stuck.sum())})")  # fmt: skip
+    ax.scatter(jitter[~stuck], impacts.normal_speed[~stuck], s=8, c="tab:red", marker="x",
+               label=f"rebounded ({int((~stuck).sum())})")  # fmt: skip
+    if capture is not None:
+        diameters, speeds = capture
+        ax.plot(np.asarray(diameters) * 1e3, speeds, "k-", label="capture speed of the law")
+    ax.set(
+        xlabel="particle diameter [mm]",
+        ylabel="normal speed at contact [m/s]",
+        title="First impacts on the sprayed wall",
     )
     _legend(ax, 8)
     _save(fig, path)
