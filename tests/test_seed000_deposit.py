@@ -14,7 +14,6 @@ import pytest
 
 from postprocessing.errors import CorruptInputError
 from postprocessing.shooting.deposit import (
-    DepositState,
     aggregate_fraction,
     deposit_state,
     falling_blocks,
@@ -97,13 +96,15 @@ def test_porosity_of_a_simple_cubic_packing() -> None:
     x = np.arange(L - a / 2, L - 0.012, -a)
     xx, yy, zz = np.meshgrid(x, g, g, indexing="ij")
     n = xx.size
-    state = DepositState(
+    state = Frame(
         0.0,
         np.arange(n),
         np.ones(n, dtype=np.int64),
         np.ones(n),
         np.full(n, a / 2),
         np.column_stack([xx.ravel(), yy.ravel(), zz.ravel()]),
+        np.zeros((n, 3)),
+        np.empty((0, 2), dtype=np.int64),
     )
     value = porosity(state, L, 0.02, np.array([0.0, 0.0]), 0.01)
     assert value == pytest.approx(1 - math.pi / 6, abs=0.004)  # 3.5 standard errors

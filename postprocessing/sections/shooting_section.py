@@ -33,7 +33,8 @@ def shooting_metrics(run: ShootingOutputs, outcome: Outcome) -> dict:
     frames = run.frames
     states = [dep.deposit_state(f, run.target_balls) for f in frames]
     final_state = states[-1]
-    at = dep.centre(final_state) if final_state.total_mass > 0 else np.zeros(2)
+    deposit_mass = float(final_state.mass.sum())
+    at = dep.centre(final_state) if deposit_mass > 0 else np.zeros(2)
     thickness = np.array([dep.thickness(s, surface, radius, at) for s in states])
     d_max = max(max(run.mix.mortar.diameters), max(run.mix.aggregate.diameters))
     depth = 0.8 * thickness[-1]
@@ -62,7 +63,7 @@ def shooting_metrics(run: ShootingOutputs, outcome: Outcome) -> dict:
         "massLeft": sum(inserted.values()) - in_domain,
         "final": {_label(k): outcome.final(k) for k in KINDS},
         "reboundRatio": {_label(k): outcome.final(k)["reboundRatio"] for k in KINDS},
-        "depositMass": final_state.total_mass,
+        "depositMass": deposit_mass,
         "aggregateFraction": dep.aggregate_fraction(final_state),
         "mixAggregateFraction": run.mix.aggregate_mass_fraction,
         "thickness": float(thickness[-1]),

@@ -22,52 +22,37 @@ POROSITY_SEED = 20_000_003
 NEAREST = 16
 
 
-@dataclass(frozen=True)
-class DepositState:
-    """The deposit's particles at one output step (arrays over those particles)."""
-
-    time: float
-    ids: NDArray[np.int64]
-    types: NDArray[np.int64]
-    mass: NDArray[np.float64]
-    radius: NDArray[np.float64]
-    position: NDArray[np.float64]
-
-    @property
-    def total_mass(self) -> float:
-        return float(self.mass.sum())
-
-
-def deposit_state(frame: Frame, target_balls: int) -> DepositState:
-    """The deposit of ``frame`` (its particles in the zone dump)."""
-    keep = np.isin(frame.ids, deposit_ids(frame, target_balls))
-    return DepositState(
+def deposit_state(frame: Frame, target_balls: int) -> Frame:
+    """The deposit of ``frame``: its particles (in the zone dump) and their bonds."""
+    ids = deposit_ids(frame, target_balls)
+    keep = np.isin(frame.ids, ids)
+    return Frame(
         frame.time,
         frame.ids[keep],
         frame.types[keep],
         frame.mass[keep],
         frame.radius[keep],
         frame.position[keep],
+        frame.velocity[keep],
+        frame.bonds[np.isin(frame.bonds, ids).all(axis=1)],
     )
 
 
-def aggregate_fraction(deposit: DepositState) -> float:
+def aggregate_fraction(deposit: Frame) -> float:
     """In-place composition: aggregate mass / deposit mass (NaN for an empty deposit);
     the mix's is G / (C + W + S + G) (Table 1)."""
-    total = deposit.total_mass
+    total = float(deposit.mass.sum())
     if total <= 0:
         return float("nan")
     return float(deposit.mass[deposit.types == AGGREGATE].sum() / total)
 
 
-def centre(deposit: DepositState) -> NDArray[np.float64]:
+def centre(deposit: Frame) -> NDArray[np.float64]:
     """Mass-weighted centre (y, z) of the deposit [m] (where the thickness is taken)."""
     return np.average(deposit.position[:, 1:], axis=0, weights=deposit.mass)
 
 
-def thickness(
-    deposit: DepositState, surface_x: float, radius: float, at: NDArray[np.float64]
-) -> float:
+def thickness(deposit: Frame, surface_x: float, radius: float, at: NDArray[np.float64]) -> float:
     """Build-up thickness: the largest L - (x - r) of the deposit's particles whose centre
     lies within ``radius`` of the line through (y, z) = ``at`` normal to the target,
     i.e. how far the deposit stands out from the target surface there [m] (0 if none)."""
@@ -78,7 +63,7 @@ def thickness(
 
 
 def porosity(
-    deposit: DepositState,
+    deposit: Frame,
     surface_x: float,
     radius: float,
     at: NDArray[np.float64],

@@ -4,14 +4,11 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
-if TYPE_CHECKING:
-    from matplotlib.axes import Axes
-    from matplotlib.figure import Figure
+from postprocessing.figures import _figure, _save
 
 KIND_STYLE = {
     None: ("total", "k", "-"),
@@ -19,24 +16,6 @@ KIND_STYLE = {
     "aggregate": ("aggregate", "tab:red", "-."),
 }
 PAPER_STYLE = {"color": "black", "marker": "*", "markersize": 12, "linestyle": "none"}
-
-
-def _axes(ncols: int) -> tuple[Figure, list[Axes]]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    from matplotlib import pyplot as plt
-
-    fig, axes = plt.subplots(1, ncols, figsize=(6.0 * ncols, 4.2), squeeze=False)
-    return fig, list(axes[0])
-
-
-def _save(fig: Figure, path: Path) -> None:
-    from matplotlib import pyplot as plt
-
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def rebound_history(
@@ -47,7 +26,7 @@ def rebound_history(
     path: Path,
 ) -> None:
     """Cumulative rebound ratio over time, and by arrival time, per kind."""
-    fig, (left, right) = _axes(2)
+    fig, (left, right) = _figure(2)
     for kind, values in cumulative.items():
         label, color, style = KIND_STYLE[kind]
         left.plot(times, values, color=color, linestyle=style, label=label)
@@ -74,7 +53,7 @@ def deposit_history(
     path: Path,
 ) -> None:
     """Deposit mass and build-up thickness over time; falling blocks marked."""
-    fig, (left, right) = _axes(2)
+    fig, (left, right) = _figure(2)
     left.plot(times, mass * 1e3, color="k")
     for t, m in blocks:
         left.axvline(t, color="tab:red", linestyle=":")
@@ -96,7 +75,7 @@ def sweep(
 ) -> None:
     """Rebound ratio against shooting distance and against pressure (points with
     ``rebound`` and ``reboundError`` by kind), seed 000's values beside."""
-    fig, (left, right) = _axes(2)
+    fig, (left, right) = _figure(2)
     for ax, points, scale, xlabel in (
         (left, distance, 1.0, "shooting distance [m]"),
         (right, pressure, 1e-6, "shooting pressure [MPa]"),
