@@ -1,7 +1,7 @@
 // Exchange with the particles at the old time level, then advance them by
 // whole DEM steps to the new one.
 
-coupling.exchange(U, p);
+coupling.exchange(U);
 if (coupling.twoWay())
 {
     alphacf = fvc::interpolate(alphac);

@@ -16,7 +16,7 @@ cfdDemCoupling coupling
 
 // The void fraction of the particles present at the start, so that
 // d(alpha)/dt of the first step does not see them appear from nothing.
-coupling.exchange(U, p);
+coupling.exchange(U);
 voidFraction.oldTime() == voidFraction;
 
 const bool solveAir = coupling.mode() != cfdDemCoupling::couplingMode::frozenAir;

@@ -5,8 +5,6 @@
 
 #include "cfdDemCoupling.H"
 #include "interpolationCellPoint.H"
-#include "fvc.H"
-#include "PstreamBuffers.H"
 #include "mathematicalConstants.H"
 #include "zeroGradientFvPatchFields.H"
 
@@ -22,97 +20,6 @@ Foam::cfdDemCoupling::couplingModeNames
     { couplingMode::oneWay, "oneWay" },
     { couplingMode::frozenAir, "frozenAir" },
 });
-
-
-namespace
-{
-
-// The particles one rank sends to another, or hosts itself.
-struct particleBatch
-{
-    Foam::labelList id;
-    Foam::pointField x;
-    Foam::vectorField v;
-    Foam::scalarField d;
-    Foam::scalarField m;
-
-    Foam::label size() const { return id.size(); }
-
-    void resize(Foam::label n)
-    {
-        id.setSize(n); x.setSize(n); v.setSize(n); d.setSize(n); m.setSize(n);
-    }
-};
-
-// What a host returns for each particle it found in its cells.
-struct dragBatch
-{
-    Foam::labelList slot;           // index in the batch the origin sent
-    Foam::scalarField K;
-    Foam::vectorField uf;
-    Foam::vectorField fExplicit;
-
-    Foam::label size() const { return slot.size(); }
-};
-
-Foam::Ostream& operator<<(Foam::Ostream& os, const particleBatch& b)
-{
-    return os << b.id << b.x << b.v << b.d << b.m;
-}
-
-Foam::Istream& operator>>(Foam::Istream& is, particleBatch& b)
-{
-    return is >> b.id >> b.x >> b.v >> b.d >> b.m;
-}
-
-Foam::Ostream& operator<<(Foam::Ostream& os, const dragBatch& b)
-{
-    return os << b.slot << b.K << b.uf << b.fExplicit;
-}
-
-Foam::Istream& operator>>(Foam::Istream& is, dragBatch& b)
-{
-    return is >> b.slot >> b.K >> b.uf >> b.fExplicit;
-}
-
-
-// Send batches[proci] to every other rank, receive theirs; batches[myProc]
-// stays local. Returns the received batches by source rank.
-template<class Batch>
-Foam::List<Batch> exchangeBatches(const Foam::List<Batch>& batches)
-{
-    using namespace Foam;
-
-    List<Batch> received(Pstream::nProcs());
-    received[Pstream::myProcNo()] = batches[Pstream::myProcNo()];
-    if (!Pstream::parRun())
-    {
-        return received;
-    }
-
-    PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
-    forAll(batches, proci)
-    {
-        if (proci != Pstream::myProcNo() && batches[proci].size())
-        {
-            UOPstream os(proci, bufs);
-            os << batches[proci];
-        }
-    }
-    labelList recvSizes;
-    bufs.finishedSends(recvSizes);
-    forAll(received, proci)
-    {
-        if (proci != Pstream::myProcNo() && recvSizes[proci])
-        {
-            UIPstream is(proci, bufs);
-            is >> received[proci];
-        }
-    }
-    return received;
-}
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
@@ -133,17 +40,24 @@ Foam::cfdDemCoupling::cfdDemCoupling
     dem_(dem),
     mode_(couplingModeNames.get("coupling", couplingProperties)),
     rho_(rho),
-    g_(couplingProperties.get<vector>("gravity")),
-    pressureGradientForce_
-    (
-        couplingProperties.get<bool>("pressureGradientForce")
-    ),
     minVoidFraction_(couplingProperties.get<scalar>("minVoidFraction")),
-    drag_(dragModel::New(couplingProperties.subDict("drag"), rho, mu)),
-    smoothing_
+    routingModel_
+    (
+        routingModel::New(couplingProperties.subDict("routing"), mesh, dem)
+    ),
+    locateModel_
+    (
+        locateModel::New(couplingProperties.subDict("locate"), mesh)
+    ),
+    voidFractionModel_
+    (
+        voidFractionModel::New(couplingProperties.subDict("voidFraction"), mesh)
+    ),
+    smoothingModel_
     (
         smoothingModel::New(couplingProperties.subDict("smoothing"), mesh)
     ),
+    dragModel_(dragModel::New(couplingProperties.subDict("drag"), rho, mu)),
     voidFraction_(voidFraction),
     Ksl_
     (
@@ -180,7 +94,6 @@ Foam::cfdDemCoupling::cfdDemCoupling
         dimensionedVector("zero", dimVelocity/dimTime, Zero),
         zeroGradientFvPatchVectorField::typeName
     ),
-    procBoxes_(Pstream::nProcs()),
     maxMomentumError_(0),
     nAlphaBoundHits_(0),
     profile_(profile),
@@ -192,13 +105,24 @@ Foam::cfdDemCoupling::cfdDemCoupling
             << "minVoidFraction " << minVoidFraction_
             << " must lie in (0, 1)" << exit(FatalIOError);
     }
-    if (pressureGradientForce_ && drag_->includesPressureGradient())
+
+    const wordList forces(couplingProperties.get<wordList>("forces"));
+    forceModels_.setSize(forces.size());
+    forAll(forces, i)
     {
-        FatalIOErrorInFunction(dict_)
-            << "pressureGradientForce is on, but drag model "
-            << dict_.subDict("drag").get<word>("type")
-            << " already contains the pressure-gradient force:"
-            << " set pressureGradientForce off" << exit(FatalIOError);
+        forceModels_.set
+        (
+            i,
+            forceModel::New(forces[i], couplingProperties, mesh, rho)
+        );
+        if (forceModels_[i].isPressureGradient() && dragModel_->includesPressureGradient())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "forces holds " << forces[i] << ", but drag model "
+                << dict_.subDict("drag").get<word>("type")
+                << " already contains the pressure-gradient force:"
+                << " remove it from forces" << exit(FatalIOError);
+        }
     }
     if (!dem_.hasCouplingFix())
     {
@@ -207,153 +131,87 @@ Foam::cfdDemCoupling::cfdDemCoupling
             << " cannot receive the drag" << exit(FatalIOError);
     }
 
-    if (mesh.nPoints())
-    {
-        treeBoundBox bb(mesh.points());
-        bb.inflate(1e-6);
-        procBoxes_[Pstream::myProcNo()] = bb;
-    }
-    Pstream::gatherList(procBoxes_);
-    Pstream::scatterList(procBoxes_);
-
     // Start tracking the old time level: continuity needs d(alpha)/dt.
     voidFraction_.oldTime();
 
     Info<< "Coupling: " << couplingModeNames[mode_]
-        << ", pressure-gradient force " << (pressureGradientForce_ ? "on" : "off")
+        << ", forces " << forces
         << ", minVoidFraction " << minVoidFraction_
-        << ", smoothing length " << smoothing_->length() << " m"
+        << ", smoothing length " << smoothingModel_->length() << " m"
         << ", particle drag "
         << (dem_.explicitDrag() ? "explicit" : "semi-implicit") << nl << endl;
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-Foam::label Foam::cfdDemCoupling::locate(const label id, const point& x)
+shotcrete::localParticles Foam::cfdDemCoupling::ownedParticles() const
 {
-    const auto hint = cellHint_.cfind(id);
-    if (hint.found() && mesh_.pointInCell(x, *hint))
+    shotcrete::localParticles owned = dem_.particles();
+    for (std::size_t i = 0; i < owned.size(); ++i)
     {
-        return *hint;
-    }
-    return mesh_.findCell(x);
-}
-
-
-void Foam::cfdDemCoupling::exchange
-(
-    const volVectorField& U,
-    const volScalarField& p
-)
-{
-    typedef couplingProfile::solve solve;
-    const label nProcs = Pstream::nProcs();
-    const scalarField& V = mesh_.V();
-    const scalar pi = constant::mathematical::pi;
-
-    typedef couplingProfile::part part;
-    const couplingProfile::section exchangeSection(profile_, part::locate);
-
-    // 1. Route the owned particles to the ranks whose sub-mesh may hold them
-
-    const shotcrete::localParticles P = dem_.particles();
-    const label nLocal = label(P.size());
-
-    for (label i = 0; i < nLocal; ++i)
-    {
-        for (direction c = 0; c < 3; ++c)
+        for (std::size_t c = 0; c < 3; ++c)
         {
-            if (!std::isfinite(P.x[3*i + c]) || !std::isfinite(P.v[3*i + c]))
+            if (!std::isfinite(owned.x[3*i + c]) || !std::isfinite(owned.v[3*i + c]))
             {
                 FatalErrorInFunction
-                    << "particle " << P.id[i] << " has a non-finite position"
+                    << "particle " << owned.id[i] << " has a non-finite position"
                     << " or velocity at t = " << mesh_.time().timeName()
                     << " s; stopping before anything is written for this time"
                     << exit(FatalError);
             }
         }
     }
+    return owned;
+}
 
+
+void Foam::cfdDemCoupling::checkParticleSizes
+(
+    const shotcrete::localParticles& owned
+)
+{
     scalar maxDiameter = 0;
-    for (const double r : P.radius)
+    for (const double r : owned.radius)
     {
         maxDiameter = max(maxDiameter, 2*r);
     }
-    profile_.enter(part::communication);
     reduce(maxDiameter, maxOp<scalar>());
-    profile_.enter(part::locate);
-    if (maxDiameter > checkedDiameter_)
+    if (maxDiameter <= checkedDiameter_)
     {
-        checkParticleSizes(maxDiameter);
-        checkedDiameter_ = maxDiameter;
-    }
-
-    List<DynamicList<label>> sendIndex(nProcs);
-    for (label i = 0; i < nLocal; ++i)
-    {
-        const point x(P.x[3*i], P.x[3*i + 1], P.x[3*i + 2]);
-        forAll(procBoxes_, proci)
-        {
-            if (procBoxes_[proci].contains(x))
-            {
-                sendIndex[proci].append(i);
-            }
-        }
-    }
-
-    List<particleBatch> outgoing(nProcs);
-    forAll(outgoing, proci)
-    {
-        const DynamicList<label>& idx = sendIndex[proci];
-        particleBatch& b = outgoing[proci];
-        b.resize(idx.size());
-        forAll(idx, k)
-        {
-            const label i = idx[k];
-            b.id[k] = P.id[i];
-            b.x[k] = point(P.x[3*i], P.x[3*i + 1], P.x[3*i + 2]);
-            b.v[k] = vector(P.v[3*i], P.v[3*i + 1], P.v[3*i + 2]);
-            b.d[k] = 2*P.radius[i];
-            b.m[k] = P.mass[i];
-        }
-    }
-    profile_.enter(part::communication);
-    const List<particleBatch> hosted(exchangeBatches(outgoing));
-    profile_.enter(part::locate);
-
-    // Locate each hosted particle in this rank's cells
-    List<labelList> hostCell(nProcs);
-    Map<label> newHint;
-    forAll(hosted, proci)
-    {
-        const particleBatch& b = hosted[proci];
-        hostCell[proci].setSize(b.id.size());
-        forAll(b.id, k)
-        {
-            const label celli = locate(b.id[k], b.x[k]);
-            hostCell[proci][k] = celli;
-            if (celli >= 0)
-            {
-                newHint.set(b.id[k], celli);
-            }
-        }
-    }
-    cellHint_.transfer(newHint);
-
-    profile_.enter(part::communication);
-
-    // Nothing in the air yet (e.g. before the first particles enter): skip the
-    // spreading and the interpolation, which cost a few passes over the mesh.
-    if (!returnReduce(cellHint_.size(), sumOp<label>()))
-    {
-        setParticleFree(nLocal);
         return;
     }
+    checkedDiameter_ = maxDiameter;
 
-    // 2. Void fraction from the solid volume in each cell, spread
+    const scalar hMin = gMin(cbrt(mesh_.V().field()));
+    const scalar L = smoothingModel_->length();
+    Info<< "Coupling: largest particle " << maxDiameter << " m, smallest cell "
+        << hMin << " m (cube root of volume), smoothing length " << L
+        << " m (" << L/max(maxDiameter, VSMALL) << " particle diameters)"
+        << nl << endl;
+    if (maxDiameter > hMin && L < maxDiameter)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "particles (d = " << maxDiameter << " m) are larger than the"
+            << " smallest cells (" << hMin << " m) but the smoothing length "
+            << L << " m is below one particle diameter: the void fraction"
+            << " would depend on the mesh. Use smoothing { type diffusion;"
+            << " smoothingLength >= " << 2*maxDiameter << "; }"
+            << exit(FatalIOError);
+    }
+}
 
-    profile_.enter(part::voidFraction);
+
+void Foam::cfdDemCoupling::updateVoidFraction()
+{
+    typedef couplingProfile::part part;
+
+    const scalar pi = constant::mathematical::pi;
+    scalarField volume(hosted_.size());
+    forAll(volume, k)
+    {
+        volume[k] = pi*pow3(hosted_.d[k])/6;
+    }
 
     volScalarField solidFraction
     (
@@ -362,21 +220,15 @@ void Foam::cfdDemCoupling::exchange
         dimensionedScalar("zero", dimless, Zero),
         zeroGradientFvPatchScalarField::typeName
     );
-    forAll(hosted, proci)
+    voidFractionModel_->deposit(hosted_, volume, solidFraction.primitiveFieldRef());
     {
-        const particleBatch& b = hosted[proci];
-        forAll(b.id, k)
-        {
-            const label celli = hostCell[proci][k];
-            if (celli >= 0)
-            {
-                solidFraction[celli] += pi*pow3(b.d[k])/6.0/V[celli];
-            }
-        }
+        const couplingProfile::section s(profile_, part::smoothing);
+        profile_.addIterations
+        (
+            couplingProfile::solve::smoothing,
+            smoothingModel_->smooth(solidFraction)
+        );
     }
-    profile_.enter(part::smoothing);
-    profile_.addIterations(solve::smoothing, smoothing_->smooth(solidFraction));
-    profile_.enter(part::voidFraction);
 
     label nClipped = 0;
     scalarField& alpha = voidFraction_.primitiveFieldRef();
@@ -390,123 +242,104 @@ void Foam::cfdDemCoupling::exchange
         }
     }
     voidFraction_.correctBoundaryConditions();
-    profile_.enter(part::communication);
+
+    const couplingProfile::section s(profile_, part::communication);
     report_.nAlphaBoundCells = returnReduce(nClipped, sumOp<label>());
     report_.minVoidFraction = gMin(alpha);
     nAlphaBoundHits_ += report_.nAlphaBoundCells;
+}
 
-    // 3. Drag of each hosted particle, and its reaction on the air
 
-    profile_.enter(part::drag);
-
+Foam::particleForces Foam::cfdDemCoupling::hostForces(const volVectorField& U)
+{
+    const scalarField& alpha = voidFraction_.primitiveField();
     const interpolationCellPoint<vector> UInterp(U);
-    const volVectorField gradP(rho_*fvc::grad(p));    // p is kinematic
 
-    volScalarField KslRaw
-    (
-        IOobject("KslRaw", mesh_.time().timeName(), mesh_),
-        mesh_,
-        dimensionedScalar("zero", dimless/dimTime, Zero),
-        zeroGradientFvPatchScalarField::typeName
-    );
-    volVectorField forceRaw
+    particleForces forces;
+    forces.setSize(hosted_.size());
+    forAll(hosted_.cell, k)
+    {
+        const label celli = hosted_.cell[k];
+        if (celli >= 0)
+        {
+            forces.uf[k] = UInterp.interpolate(hosted_.x[k], celli);
+            forces.K[k] =
+                dragModel_->K(hosted_.d[k], alpha[celli], mag(forces.uf[k] - hosted_.v[k]));
+        }
+    }
+    forAll(forceModels_, i)
+    {
+        forceModels_[i].addForce(hosted_, forces.fExplicit);
+    }
+    return forces;
+}
+
+
+void Foam::cfdDemCoupling::updateMomentumSource
+(
+    const volVectorField& U,
+    const particleForces& forces
+)
+{
+    typedef couplingProfile::part part;
+
+    // The drag on each located particle, and its coefficient per unit air
+    // density, deposited like the particle volume
+    vectorField F(hosted_.size(), Zero);
+    scalarField KbyRho(hosted_.size(), 0);
+    vector sumDrag(Zero);
+    scalar sumMagDrag = 0;
+    scalar minTau = GREAT;
+    forAll(hosted_.cell, k)
+    {
+        if (hosted_.cell[k] < 0)
+        {
+            continue;
+        }
+        F[k] = forces.K[k]*(forces.uf[k] - hosted_.v[k]);
+        KbyRho[k] = forces.K[k]/rho_;
+        sumDrag += F[k];
+        sumMagDrag += mag(F[k]);
+        if (forces.K[k] > 0)
+        {
+            minTau = min(minTau, hosted_.m[k]/forces.K[k]);
+        }
+    }
+
+    volVectorField forceDensity
     (
         IOobject("forceRaw", mesh_.time().timeName(), mesh_),
         mesh_,
         dimensionedVector("zero", dimForce/dimVolume, Zero),
         zeroGradientFvPatchVectorField::typeName
     );
-
-    vector sumDrag(Zero);
-    scalar sumMagDrag = 0;
-    scalar minTau = GREAT;
-    List<dragBatch> replies(nProcs);
-    forAll(hosted, proci)
+    voidFractionModel_->deposit(hosted_, F, forceDensity.primitiveFieldRef());
+    volScalarField Ksl
+    (
+        IOobject("KslRaw", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar("zero", dimless/dimTime, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    if (twoWay())
     {
-        const particleBatch& b = hosted[proci];
-        DynamicList<label> slot;
-        DynamicList<scalar> Ks;
-        DynamicList<vector> ufs, fEs;
-        forAll(b.id, k)
-        {
-            const label celli = hostCell[proci][k];
-            if (celli < 0)
-            {
-                continue;
-            }
-            const scalar Vp = pi*pow3(b.d[k])/6.0;
-            const vector uf(UInterp.interpolate(b.x[k], celli));
-            const vector slip(uf - b.v[k]);
-            const scalar K = drag_->K(b.d[k], alpha[celli], mag(slip));
-            const vector F(K*slip);
-            const vector fExplicit
-            (
-                pressureGradientForce_
-              ? vector(-Vp*gradP[celli] - rho_*Vp*g_)
-              : vector(Zero)
-            );
-
-            KslRaw[celli] += K/(rho_*V[celli]);
-            forceRaw[celli] += F/V[celli];
-            sumDrag += F;
-            sumMagDrag += mag(F);
-            if (K > 0)
-            {
-                minTau = min(minTau, b.m[k]/K);
-            }
-
-            slot.append(k);
-            Ks.append(K);
-            ufs.append(uf);
-            fEs.append(fExplicit);
-        }
-        replies[proci].slot.transfer(slot);
-        replies[proci].K.transfer(Ks);
-        replies[proci].uf.transfer(ufs);
-        replies[proci].fExplicit.transfer(fEs);
+        voidFractionModel_->deposit(hosted_, KbyRho, Ksl.primitiveFieldRef());
     }
-    profile_.enter(part::communication);
-    const List<dragBatch> answers(exchangeBatches(replies));
-    profile_.enter(part::drag);
-
-    // Back on the rank that owns each particle: hand the data to LIGGGHTS
-    std::vector<double> K(nLocal, 0.0), uf(3*nLocal, 0.0), fE(3*nLocal, 0.0);
-    boolList found(nLocal, false);
-    forAll(answers, proci)
     {
-        const dragBatch& a = answers[proci];
-        const DynamicList<label>& idx = sendIndex[proci];
-        forAll(a.slot, k)
+        const couplingProfile::section s(profile_, part::smoothing);
+        label nIter = smoothingModel_->smooth(forceDensity);
+        if (twoWay())
         {
-            const label i = idx[a.slot[k]];
-            if (found[i])
-            {
-                continue;   // point on a face shared by two ranks: use one
-            }
-            found[i] = true;
-            K[i] = a.K[k];
-            for (direction c = 0; c < 3; ++c)
-            {
-                uf[3*i + c] = a.uf[k][c];
-                fE[3*i + c] = a.fExplicit[k][c];
-            }
+            nIter += smoothingModel_->smooth(Ksl);
         }
+        profile_.addIterations(couplingProfile::solve::smoothing, nIter);
     }
-    dem_.setCouplingData(K, uf, fE);
 
-    // 4. Spread the reaction and linearise it for the fluid equation
-
-    profile_.enter(part::smoothing);
-    profile_.addIterations(solve::smoothing, smoothing_->smooth(forceRaw));
-    profile_.enter(part::drag);
-    dragForceDensity_.primitiveFieldRef() = forceRaw.primitiveField();
+    dragForceDensity_.primitiveFieldRef() = forceDensity.primitiveField();
     dragForceDensity_.correctBoundaryConditions();
     if (twoWay())
     {
-        profile_.enter(part::smoothing);
-        profile_.addIterations(solve::smoothing, smoothing_->smooth(KslRaw));
-        profile_.enter(part::drag);
-        Ksl_.primitiveFieldRef() = KslRaw.primitiveField();
+        Ksl_.primitiveFieldRef() = Ksl.primitiveField();
         dragSource_.primitiveFieldRef() =
             Ksl_.primitiveField()*U.primitiveField()
           - dragForceDensity_.primitiveField()/rho_;
@@ -514,31 +347,14 @@ void Foam::cfdDemCoupling::exchange
     Ksl_.correctBoundaryConditions();
     dragSource_.correctBoundaryConditions();
 
-    // 5. Bookkeeping
-
-    profile_.enter(part::communication);
-
-    report_.nParticles = returnReduce(nLocal, sumOp<label>());
-    report_.nOutsideFluid =
-        returnReduce(label(std::count(found.begin(), found.end(), false)), sumOp<label>());
+    const couplingProfile::section s(profile_, part::communication);
     report_.minRelaxationTime = returnReduce(minTau, minOp<scalar>());
     report_.particleDrag = returnReduce(sumDrag, sumOp<vector>());
-    report_.fluidDrag = gSum(dragForceDensity_.primitiveField()*V);
+    report_.fluidDrag = gSum(dragForceDensity_.primitiveField()*mesh_.V());
     const scalar scale = returnReduce(sumMagDrag, sumOp<scalar>());
     report_.momentumError =
         scale > 0 ? mag(report_.particleDrag - report_.fluidDrag)/scale : 0;
     maxMomentumError_ = max(maxMomentumError_, report_.momentumError);
-
-    if (dem_.explicitDrag() && report_.minRelaxationTime < mesh_.time().deltaTValue())
-    {
-        FatalErrorInFunction
-            << "explicit particle drag is unstable here: the smallest particle"
-            << " relaxation time m/K = " << report_.minRelaxationTime
-            << " s is below the coupling interval deltaT = "
-            << mesh_.time().deltaTValue() << " s. Use 'drag semiImplicit' in"
-            << " the DEM input's fix cfd/inprocess, or a CFD step below "
-            << report_.minRelaxationTime << " s" << exit(FatalError);
-    }
 }
 
 
@@ -562,22 +378,95 @@ void Foam::cfdDemCoupling::setParticleFree(const label nLocal)
 }
 
 
-void Foam::cfdDemCoupling::checkParticleSizes(const scalar maxDiameter) const
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::cfdDemCoupling::exchange(const volVectorField& U)
 {
-    const scalar hMin = gMin(cbrt(mesh_.V().field()));
-    const scalar L = smoothing_->length();
-    Info<< "Coupling: largest particle " << maxDiameter << " m, smallest cell "
-        << hMin << " m (cube root of volume), smoothing length " << L
-        << " m (" << L/max(maxDiameter, VSMALL) << " particle diameters)"
-        << nl << endl;
-    if (maxDiameter > hMin && L < maxDiameter)
+    typedef couplingProfile::part part;
+    const couplingProfile::section exchangeSection(profile_, part::locate);
+
+    const shotcrete::localParticles owned(ownedParticles());
+    const label nOwned = label(owned.size());
+    scalar maxSpeed = 0;
+    for (label i = 0; i < nOwned; ++i)
     {
-        FatalIOErrorInFunction(dict_)
-            << "particles (d = " << maxDiameter << " m) are larger than the"
-            << " smallest cells (" << hMin << " m) but the smoothing length "
-            << L << " m is below one particle diameter: the void fraction"
-            << " would depend on the mesh. Use smoothing { type diffusion;"
-            << " smoothingLength >= " << 2*maxDiameter << "; }"
-            << exit(FatalIOError);
+        maxSpeed = max
+        (
+            maxSpeed,
+            std::sqrt
+            (
+                sqr(owned.v[3*i]) + sqr(owned.v[3*i + 1]) + sqr(owned.v[3*i + 2])
+            )
+        );
+    }
+
+    profile_.enter(part::communication);
+    checkParticleSizes(owned);
+    routingModel_->route(owned, hosted_);
+
+    profile_.enter(part::locate);
+    locateModel_->locate(hosted_);
+
+    // Nothing in the air yet (e.g. before the first particles enter): skip
+    // the spreading and the interpolation, which cost passes over the mesh.
+    profile_.enter(part::communication);
+    const label nLocated = returnReduce
+    (
+        label(std::count_if(hosted_.cell.begin(), hosted_.cell.end(), [](label c) { return c >= 0; })),
+        sumOp<label>()
+    );
+    if (!nLocated)
+    {
+        setParticleFree(nOwned);
+        report_.maxParticleSpeed = returnReduce(maxSpeed, maxOp<scalar>());
+        return;
+    }
+
+    profile_.enter(part::voidFraction);
+    updateVoidFraction();
+
+    profile_.enter(part::drag);
+    const particleForces forces(hostForces(U));
+
+    profile_.enter(part::communication);
+    particleForces ownedForces;
+    ownedForces.setSize(nOwned);
+    boolList found(nOwned);
+    routingModel_->reply(hosted_, forces, ownedForces, found);
+
+    profile_.enter(part::drag);
+    {
+        std::vector<double> K(nOwned), uf(3*nOwned), fE(3*nOwned);
+        for (label i = 0; i < nOwned; ++i)
+        {
+            K[i] = ownedForces.K[i];
+            for (direction c = 0; c < 3; ++c)
+            {
+                uf[3*i + c] = ownedForces.uf[i][c];
+                fE[3*i + c] = ownedForces.fExplicit[i][c];
+            }
+        }
+        dem_.setCouplingData(K, uf, fE);
+    }
+    updateMomentumSource(U, forces);
+
+    profile_.enter(part::communication);
+    report_.nParticles = returnReduce(nOwned, sumOp<label>());
+    report_.nOutsideFluid =
+        returnReduce(label(std::count(found.begin(), found.end(), false)), sumOp<label>());
+    report_.maxParticleSpeed = returnReduce(maxSpeed, maxOp<scalar>());
+
+    if (dem_.explicitDrag() && report_.minRelaxationTime < mesh_.time().deltaTValue())
+    {
+        FatalErrorInFunction
+            << "explicit particle drag is unstable here: the smallest particle"
+            << " relaxation time m/K = " << report_.minRelaxationTime
+            << " s is below the coupling interval deltaT = "
+            << mesh_.time().deltaTValue() << " s. Use 'drag semiImplicit' in"
+            << " the DEM input's fix cfd/inprocess, or a CFD step below "
+            << report_.minRelaxationTime << " s" << exit(FatalError);
     }
 }
+
+
+// ************************************************************************* //

@@ -7,26 +7,29 @@ Class
 
 Description
     The data exchange between the air (this OpenFOAM run) and the particles
-    (LIGGGHTS in the same process), once per coupling (CFD) step:
+    (LIGGGHTS in the same process), once per coupling (CFD) step, as a
+    sequence of run-time selectable models (constant/couplingProperties):
 
-    1. the owned particles of every rank are routed to the fluid rank(s)
-       whose sub-mesh bounding box holds them; the rank whose cell holds a
-       particle centre hosts it (point-to-point exchange, no global arrays);
-    2. the host deposits the particle volume in that cell; the selected
-       smoothingModel spreads it; voidFraction = max(1 - solid fraction,
-       minVoidFraction) (bound hits are counted and reported);
-    3. the host interpolates the air velocity to the particle and evaluates
-       the selected dragModel: F_i = K_i (u_f - v_i); the particle receives
-       K_i, u_f and the explicit force (-V_p grad(p) - rho V_p g when the
-       pressure-gradient force is on) through LIGGGHTS "fix cfd/inprocess";
-    4. the host deposits K_i and F_i; after smoothing they give the fluid
-       momentum source, linearised for a semi-implicit solve:
+    1. routing: the owned particles of every rank go to the rank(s) whose
+       sub-mesh may hold them (routingModel: rankBoxes | allRanks);
+    2. locate: each host finds the cell of each centre (locateModel: walk |
+       search); the rank whose cell holds it hosts the particle;
+    3. void fraction: the hosts deposit the particle volumes
+       (voidFractionModel: centre), the smoothingModel spreads them,
+       voidFraction = max(1 - solid fraction, minVoidFraction) (bound hits
+       counted and reported);
+    4. forces: the host interpolates the air velocity to the particle and
+       evaluates the dragModel, F_i = K_i (u_f - v_i), and the explicit
+       forceModels (pressureGradient); routing returns K_i, u_f and the
+       explicit force to the owner, for LIGGGHTS "fix cfd/inprocess";
+    5. momentum source: the hosts deposit K_i and F_i like the volume, spread
+       them, and linearise the air's source for a semi-implicit solve:
           S_f = F_s + Ksl (U - U*),  U* the air velocity at the exchange,
-       so the fluid takes exactly the momentum the particles get (the
+       so the air takes exactly the momentum the particles get (the
        linearisation term vanishes as U -> U*);
-    5. bookkeeping: sum_i F_i against the volume integral of F_s (must agree
-       to round-off), particle relaxation times, particles outside the
-       fluid mesh, alpha bound hits.
+    6. bookkeeping: sum_i F_i against the volume integral of F_s (must agree
+       to round-off), particle relaxation times, particles outside the air
+       mesh, alpha bound hits.
 
     Dictionary: constant/couplingProperties (see docs/coupling.md).
 
@@ -39,11 +42,14 @@ SourceFiles
 #define cfdDemCoupling_H
 
 #include "volFields.H"
+#include "PtrList.H"
 #include "dragModel.H"
 #include "smoothingModel.H"
+#include "locateModel.H"
+#include "voidFractionModel.H"
+#include "forceModel.H"
+#include "routingModel.H"
 #include "liggghtsEngine.H"
-#include "treeBoundBox.H"
-#include "Map.H"
 #include "couplingProfile.H"
 
 namespace Foam
@@ -65,6 +71,7 @@ public:
         label nAlphaBoundCells = 0;     // cells clipped at minVoidFraction
         scalar minVoidFraction = 1;     // after clipping
         scalar minRelaxationTime = GREAT; // min m_i/K_i [s]
+        scalar maxParticleSpeed = 0;    // [m/s]
         vector particleDrag = Zero;     // sum_i F_i [N]
         vector fluidDrag = Zero;        // integral of F_s [N]
         scalar momentumError = 0;       // |particleDrag - fluidDrag| / scale
@@ -78,12 +85,16 @@ private:
 
     couplingMode mode_;
     scalar rho_;
-    vector g_;
-    bool pressureGradientForce_;
     scalar minVoidFraction_;
 
-    autoPtr<dragModel> drag_;
-    autoPtr<smoothingModel> smoothing_;
+    // The models of the exchange
+
+        autoPtr<routingModel> routingModel_;
+        autoPtr<locateModel> locateModel_;
+        autoPtr<voidFractionModel> voidFractionModel_;
+        autoPtr<smoothingModel> smoothingModel_;
+        autoPtr<dragModel> dragModel_;
+        PtrList<forceModel> forceModels_;
 
     //- Fluid volume fraction (written as "voidFraction")
     volScalarField& voidFraction_;
@@ -97,11 +108,8 @@ private:
     //- Explicit part of the fluid momentum source, (Ksl U* - F_s/rho) [m/s2]
     volVectorField dragSource_;
 
-    //- Bounding boxes of all ranks' sub-meshes
-    List<treeBoundBox> procBoxes_;
-
-    //- Last cell of each hosted particle id (cheap check before searching)
-    Map<label> cellHint_;
+    //- The particles this rank hosts in the current exchange
+    hostedParticles hosted_;
 
     exchangeReport report_;
     scalar maxMomentumError_;
@@ -113,13 +121,31 @@ private:
     //- Largest particle diameter checked against the cells so far
     scalar checkedDiameter_;
 
-    label locate(const label id, const point& x);
 
-    //- No particle is in the air: no coupling forces, alpha = 1
-    void setParticleFree(const label nLocal);
+    // Private Member Functions
 
-    //- Refuse particles larger than the cells without enough smoothing
-    void checkParticleSizes(const scalar maxDiameter) const;
+        //- This rank's particles; refuses non-finite states
+        shotcrete::localParticles ownedParticles() const;
+
+        //- Refuse particles larger than the cells without enough smoothing
+        //  (when a larger particle than before appears)
+        void checkParticleSizes(const shotcrete::localParticles& owned);
+
+        //- Void fraction from the hosted particles' volumes
+        void updateVoidFraction();
+
+        //- Drag and explicit forces of every hosted particle
+        particleForces hostForces(const volVectorField& U);
+
+        //- The air's momentum source from the hosted particles' drag
+        void updateMomentumSource
+        (
+            const volVectorField& U,
+            const particleForces& forces
+        );
+
+        //- No particle is in the air: no coupling forces, alpha = 1
+        void setParticleFree(const label nLocal);
 
 public:
 
@@ -135,7 +161,7 @@ public:
     );
 
     //- Exchange with the particles at the current state of both phases
-    void exchange(const volVectorField& U, const volScalarField& p);
+    void exchange(const volVectorField& U);
 
     couplingMode mode() const { return mode_; }
 

@@ -50,7 +50,7 @@ Foam::couplingLog::couplingLog(const fvMesh& mesh)
             << " particleDragX particleDragY particleDragZ"
             << " fluidDragX fluidDragY fluidDragZ momentumError"
             << " demDragImpulseX demDragImpulseY demDragImpulseZ"
-            << " deltaT nDemSteps CoNum CoX CoY CoZ loadAverage";
+            << " maxParticleSpeed deltaT nDemSteps CoNum CoX CoY CoZ loadAverage";
         for (const char* kind : {"wall", "cpu"})
         {
             forAllNames
@@ -133,7 +133,7 @@ void Foam::couplingLog::write
         << r.fluidDrag.x() << ' ' << r.fluidDrag.y() << ' '
         << r.fluidDrag.z() << ' ' << r.momentumError << ' '
         << impulse.x() << ' ' << impulse.y() << ' ' << impulse.z() << ' '
-        << mesh_.time().deltaTValue() << ' ' << nDemSteps << ' ' << CoNum << ' '
+        << r.maxParticleSpeed << ' ' << mesh_.time().deltaTValue() << ' ' << nDemSteps << ' ' << CoNum << ' '
         << CoLocation.x() << ' ' << CoLocation.y() << ' ' << CoLocation.z()
         << ' ' << couplingProfile::loadAverage();
     os.precision(6);

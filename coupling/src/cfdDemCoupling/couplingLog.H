@@ -13,10 +13,11 @@ Description
         time nParticles particleMass insertedMass nOutsideFluid
         minVoidFraction nAlphaBoundCells minRelaxationTime
         particleDragX Y Z fluidDragX Y Z momentumError
-        demDragImpulseX Y Z
+        demDragImpulseX Y Z maxParticleSpeed
         deltaT nDemSteps CoNum CoX CoY CoZ loadAverage
         wall<Part> ... cpu<Part> ... iter<Solve> ...
-    (forces [N], impulse [N s] over the step; CoX Y Z the centre of the cell
+    (forces [N], impulse [N s] over the step; maxParticleSpeed [m/s] the
+    fastest particle at the exchange; CoX Y Z the centre of the cell
     that sets CoNum; loadAverage the machine's 1-minute load; wall and cpu
     the seconds of this step in each part of couplingProfile (UEqn pEqn
     turbulence cfdOther DEM locate voidFraction drag smoothing communication

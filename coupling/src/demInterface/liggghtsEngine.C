@@ -17,6 +17,8 @@
 #include "atom.h"
 #include "input.h"
 #include "update.h"
+#include "domain.h"
+#include "neighbor.h"
 #include "modify.h"
 #include "fix.h"
 #include "fix_cfd_inprocess.h"
@@ -125,6 +127,22 @@ double liggghtsEngine::time() const
 long liggghtsEngine::nGlobal() const
 {
     return static_cast<long>(lmp_->atom->natoms);
+}
+
+
+void liggghtsEngine::subdomain(double lo[3], double hi[3]) const
+{
+    for (int c = 0; c < 3; ++c)
+    {
+        lo[c] = lmp_->domain->sublo[c];
+        hi[c] = lmp_->domain->subhi[c];
+    }
+}
+
+
+double liggghtsEngine::skin() const
+{
+    return lmp_->neighbor->skin;
 }
 
 

@@ -83,6 +83,13 @@ public:
     //- Number of particles in the whole run
     long nGlobal() const;
 
+    //- This rank's sub-domain of the DEM box [m]
+    void subdomain(double lo[3], double hi[3]) const;
+
+    //- Neighbour-list skin [m]: owned particles may lie up to about this
+    //  far outside the sub-domain before LIGGGHTS migrates them
+    double skin() const;
+
     //- Copy this rank's owned particles
     localParticles particles() const;
 
