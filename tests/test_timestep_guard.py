@@ -23,6 +23,7 @@ from casesetup.errors import ParameterError
 from casesetup.timestep_guard import TimestepError, check_timestep, timestep_limits
 from conftest import CASES, ROOT, run
 from foamlib import FoamFile
+from scipy.optimize import brentq
 from test_dem_contacts import AGGREGATE, STEEL, contact_duration, sphere_sphere, sphere_wall
 
 PAPER_STEP = 1e-5  # seed 001 Table 2
@@ -93,7 +94,8 @@ def test_rayleigh_time_matches_liggghts(shotcrete: Path, tmp_path: Path) -> None
 
 
 def test_hertz_times_match_liggghts_impacts(shotcrete: Path, tmp_path: Path) -> None:
-    """The guard's contact times are the durations LIGGGHTS produces at that speed.
+    """The guard's contact times are the durations LIGGGHTS produces at that speed
+    (particle-steel at the speed, particle-particle at twice it).
 
     The impacts run at 200 steps per contact (duration error 1.3e-5, see
     test_dem_contacts); 0.1 % tolerance.
@@ -101,7 +103,9 @@ def test_hertz_times_match_liggghts_impacts(shotcrete: Path, tmp_path: Path) -> 
     set_parameters(shotcrete, timestepGuard__maxImpactSpeed=25.0)
     check = timestep_limits(load_parameters(shotcrete))
     limits = {lim.criterion: lim for lim in check.limits}
-    pp = sphere_sphere(tmp_path, AGGREGATE, 0.002, 25.0, 1.0, 200)
+    pp_speed = limits["Hertz contact particle-particle"].impact_speed
+    assert pp_speed == 50.0, "two particles meet at twice the speed of one"
+    pp = sphere_sphere(tmp_path, AGGREGATE, 0.002, pp_speed, 1.0, 200)
     ps = sphere_wall(tmp_path, AGGREGATE, STEEL, 0.002, 25.0, 1.0, 200)
     assert contact_duration(pp) == pytest.approx(
         limits["Hertz contact particle-particle"].reference_time, rel=1e-3
@@ -140,8 +144,8 @@ def test_stiff_material_refused_at_paper_step(shotcrete: Path, tmp_path: Path) -
     assert all(lim.max_step < PAPER_STEP for lim in particle_limits)
 
     stiff = {**AGGREGATE, "youngsModulus": 100 * AGGREGATE["youngsModulus"]}
-    speed = check.max_impact_speed
     binding = check.binding
+    speed = binding.impact_speed
     steps = binding.reference_time / proposed
     assert steps >= 20
     h = sphere_sphere(tmp_path, stiff, 0.002, speed, 0.35, steps)
@@ -150,24 +154,58 @@ def test_stiff_material_refused_at_paper_step(shotcrete: Path, tmp_path: Path) -
 
 
 def test_paper_material_at_paper_step(shotcrete: Path) -> None:
-    """The paper's own step resolves a 4 mm contact at 25 m/s in 8.5 steps: refused.
+    """The paper's own step resolves a 4 mm contact at 25 m/s in about 9 steps: refused.
 
-    This is the guard's verdict on seed 001's settings, not a tuning target: at 8.5
-    steps the rebound ratio errs by up to ~9 % (docs/dem_verification.md). The message
-    names the limit; the proposed step is accepted.
+    This is the guard's verdict on seed 001's settings, not a tuning target: at 9 steps
+    the rebound ratio errs by up to ~9 % (docs/dem_verification.md). Two 4 mm particles
+    meeting at 50 m/s bind (8.99 steps; on steel at 25 m/s: 9.08). The message names the
+    limit; the proposed step is accepted.
     """
     set_parameters(shotcrete, timestepGuard__maxImpactSpeed=25.0)
     check = timestep_limits(load_parameters(shotcrete), PAPER_STEP)
     assert not check.ok
-    assert check.binding.criterion == "Hertz contact particle-steel"
-    assert check.binding.reference_time / PAPER_STEP == pytest.approx(9.08, rel=1e-3)
+    limits = {lim.criterion: lim for lim in check.limits}
+    assert check.binding.criterion == "Hertz contact particle-particle"
+    assert check.binding.reference_time / PAPER_STEP == pytest.approx(8.995, rel=1e-3)
+    steel = limits["Hertz contact particle-steel"]
+    assert steel.reference_time / PAPER_STEP == pytest.approx(9.08, rel=1e-3)
     assert timestep_limits(load_parameters(shotcrete), check.proposed_step).ok
 
 
-def test_auto_impact_speed_is_nozzle_exit_air_speed(shotcrete: Path) -> None:
-    """``auto``: air/inletVelocity (D1/D3)^2 = 75 (50/38)^2 = 129.8 m/s."""
+def test_auto_impact_speed_is_the_drag_limited_bound(shotcrete: Path) -> None:
+    """``auto``: the 4 mm particle in air at 1.224 x the mean exit speed over the path.
+
+    Closed form in the Newton regime (C_D = 0.44, Re > 1e3 all along: slip 110-155 m/s,
+    Re ~ 3e4): v dv/ds = k (u - v)^2 with k = 3 rho_f C_D / (4 rho_p d) integrates to
+    u/w - u/w0 + ln(w/w0) = k s for the slip w = u - v (Schlichting's 1/7 profile peak
+    (8 x 15)/(2 x 49) for u). The guard's RK4 agrees to 1e-6; the fall adds sqrt(2 g H);
+    particle-particle contacts are checked at twice the speed.
+    """
+    params = load_parameters(shotcrete)
+    check = timestep_limits(params)
+    u = 120 / 98 * 75 * (50 / 38) ** 2
+    d, v_in = 0.004, 4.75 / (2100 * math.pi * 0.05**2 / 4 * 0.3)
+    s = 0.12 + 0.10 + 0.15 + 1.2
+    k = 3 * 1.225 * 0.44 / (4 * 2100 * d)
+    w0 = u - v_in
+    w = brentq(lambda w: u / w - u / w0 + math.log(w / w0) - k * s, 1.0, w0)
+    fall = math.sqrt(2 * 9.81 * 1.0)
+    assert check.max_impact_speed == pytest.approx(u - w + fall, rel=1e-6)
+    limits = {lim.criterion: lim for lim in check.limits}
+    assert limits["Hertz contact particle-particle"].impact_speed == 2 * check.max_impact_speed
+    assert limits["Hertz contact particle-steel"].impact_speed == check.max_impact_speed
+
+
+def test_insertion_faster_than_the_air_refused(shotcrete: Path) -> None:
+    """massRate 1000 kg/s needs v_in = 808 m/s to keep the inlet solid fraction at 0.3:
+    the bound starts there (drag only slows a particle faster than the air), and the
+    case's step is refused with the step that resolves an 812 m/s impact."""
+    set_parameters(shotcrete, particles__massRate=1000.0)
     check = timestep_limits(load_parameters(shotcrete))
-    assert check.max_impact_speed == pytest.approx(75 * (50 / 38) ** 2, rel=1e-12)
+    v_in = 1000 / (2100 * math.pi * 0.05**2 / 4 * 0.3)
+    assert check.max_impact_speed == pytest.approx(v_in + math.sqrt(2 * 9.81), rel=1e-9)
+    with pytest.raises(TimestepError, match="Hertz contact particle-particle"):
+        check_timestep(load_parameters(shotcrete))
 
 
 def test_bond_limit(shotcrete: Path) -> None:

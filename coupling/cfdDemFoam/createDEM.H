@@ -66,6 +66,24 @@ if
 }
 const bool adjustTimeStep =
     runTime.controlDict().getOrDefault<Switch>("adjustTimeStep", false);
+if
+(
+    adjustTimeStep
+ && runTime.controlDict().get<word>("writeControl") == "adjustableRunTime"
+)
+{
+    // The coupling interval lands on the write times in whole DEM steps
+    // (setCouplingDeltaT.H): each write interval must be a whole number of them.
+    const scalar interval = runTime.controlDict().get<scalar>("writeInterval");
+    const scalar steps = interval/demDeltaT;
+    if (mag(steps - std::round(steps)) > 1e-6*steps)
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "writeInterval " << interval << " s is not a whole multiple of the"
+            << " DEM time step " << demDeltaT << " s (ratio " << steps << "): the"
+            << " air would be written between DEM steps" << exit(FatalIOError);
+    }
+}
 const scalar maxCo
 (
     adjustTimeStep ? runTime.controlDict().get<scalar>("maxCo") : GREAT

@@ -21,9 +21,10 @@ Bond oscillation
     is the bond spring's time scale.
 
 The highest expected impact speed is ``timestepGuard/maxImpactSpeed``; ``auto`` takes
-the nozzle exit air speed ``air/inletVelocity * (geometry/mixingDiameter /
-geometry/outletDiameter)^2``, an upper bound because drag cannot make a particle faster
-than the air that carries it.
+the justified bound of :mod:`casesetup.impact_speed` (the drag-limited speed of the
+smallest particle in air at the peak nozzle exit speed over the whole path, from its
+insertion speed, plus a fall over the domain height). Particle-steel contacts use that
+speed, particle-particle contacts twice it (two particles meeting head on).
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ from dataclasses import dataclass
 
 from casesetup import contact_theory as ct
 from casesetup.errors import ParameterError
+from casesetup.impact_speed import impact_speed_bound
 from casesetup.parameters import CaseParameters
 
 
@@ -58,6 +60,8 @@ class StepLimit:
         Its value (the fraction itself, or steps per contact with fraction = 1 / steps).
     detail : str
         The contact or particle the limit was computed for.
+    impact_speed : float or None
+        The impact speed of a contact limit [m/s].
     """
 
     criterion: str
@@ -66,6 +70,7 @@ class StepLimit:
     parameter: str
     parameter_value: float
     detail: str
+    impact_speed: float | None = None
 
     @property
     def max_step(self) -> float:
@@ -80,6 +85,7 @@ class TimestepCheck:
     time_step: float
     limits: tuple[StepLimit, ...]
     max_impact_speed: float
+    impact_speed_source: str
 
     @property
     def binding(self) -> StepLimit:
@@ -105,7 +111,8 @@ class TimestepCheck:
     def report(self) -> str:
         """One line per limit, then the verdict."""
         lines = [
-            f"DEM time-step guard, highest expected impact speed {self.max_impact_speed:g} m/s"
+            f"DEM time-step guard, highest expected impact speed {self.max_impact_speed:.4g} m/s"
+            f" ({self.impact_speed_source})"
         ]
         for limit in self.limits:
             lines.append(
@@ -131,15 +138,14 @@ class TimestepCheck:
         )
 
 
-def max_impact_speed(params: CaseParameters) -> float:
-    """The highest expected impact speed [m/s] (``timestepGuard/maxImpactSpeed``)."""
+def max_impact_speed(params: CaseParameters) -> tuple[float, str]:
+    """The highest expected impact speed [m/s] (``timestepGuard/maxImpactSpeed``), and where
+    it comes from."""
     name = "timestepGuard/maxImpactSpeed"
     if params.get(name) != "auto":
-        return params.scalar(name, gt=0)
-    inlet = params.scalar("air/inletVelocity", gt=0)
-    d1 = params.scalar("geometry/mixingDiameter", gt=0)
-    d3 = params.scalar("geometry/outletDiameter", gt=0)
-    return inlet * (d1 / d3) ** 2
+        return params.scalar(name, gt=0), f"{name}"
+    bound = impact_speed_bound(params)
+    return bound.speed, f"{name} auto: {bound.describe()}"
 
 
 def _bond_limit(params: CaseParameters, diameter: float, mass: float, steps: float) -> StepLimit:
@@ -175,7 +181,7 @@ def timestep_limits(params: CaseParameters, time_step: float | None = None) -> T
     dt = params.scalar("dem/timeStep", gt=0) if time_step is None else time_step
     rayleigh_fraction = params.scalar("timestepGuard/rayleighFraction", gt=0, le=1)
     steps = params.scalar("timestepGuard/stepsPerContact", ge=1)
-    speed = max_impact_speed(params)
+    speed, source = max_impact_speed(params)
 
     diameters = params.get("particles/diameters")
     d_min = min(float(d) for d in diameters)
@@ -200,25 +206,36 @@ def timestep_limits(params: CaseParameters, time_step: float | None = None) -> T
             f"{size} particle",
         )
     ]
+    # Two particles meet at up to twice the speed of one; a particle meets steel at it.
     pairs = (
-        ("particle-particle", ct.effective(m_min, m_min), ct.effective(r_min, r_min), e_p, nu_p),
-        ("particle-steel", m_min, r_min, e_s, nu_s),
+        (
+            "particle-particle",
+            ct.effective(m_min, m_min),
+            ct.effective(r_min, r_min),
+            e_p,
+            nu_p,
+            2 * speed,
+        ),
+        ("particle-steel", m_min, r_min, e_s, nu_s, speed),
     )
-    for name, m_eff, r_eff, e_other, nu_other in pairs:
+    for name, m_eff, r_eff, e_other, nu_other, v in pairs:
         e_eff = ct.effective_modulus(e_p, nu_p, e_other, nu_other)
         limits.append(
             StepLimit(
                 f"Hertz contact {name}",
-                ct.hertz_contact_time(m_eff, r_eff, e_eff, speed),
+                ct.hertz_contact_time(m_eff, r_eff, e_eff, v),
                 1.0 / steps,
                 "timestepGuard/stepsPerContact",
                 steps,
-                f"{size} at {speed:.4g} m/s",
+                f"{size} at {v:.4g} m/s",
+                v,
             )
         )
     if params.has("bonds"):
         limits.append(_bond_limit(params, d_min, m_min, steps))
-    return TimestepCheck(time_step=dt, limits=tuple(limits), max_impact_speed=speed)
+    return TimestepCheck(
+        time_step=dt, limits=tuple(limits), max_impact_speed=speed, impact_speed_source=source
+    )
 
 
 def check_timestep(params: CaseParameters, time_step: float | None = None) -> TimestepCheck:
