@@ -12,11 +12,11 @@ where a residual in a small cell is largest as a solid fraction.
 Reference: the same step solved to 1e-12, the converged solution of the same discrete
 problem. Bound: 5e-3 of the peak solid fraction in every cell (5e-4 in alpha here: a
 0.1 % change of the Wen-Yu voidage factor; measured 1.9e-3 at the scene's tolerance
-1e-3, cold start). A solve stopped at tolerance 1e-1 must break the bound (measured 0.135:
-the comparison sees a partly converged solve). The solid volume (integral of 1 - alpha) equals the particle
-volume to round-off at every tolerance: the smoothing puts back what an inexact solve
-misses. A relative tolerance (relTol) is refused: the initial residual of a warm start
-measures the change since the last step, not the field.
+1e-3, cold start). A solve stopped at tolerance 1e-1 must break the bound (measured
+0.135: the comparison sees a partly converged solve). The solid volume (integral of
+1 - alpha) equals the particle volume to round-off at every tolerance: the smoothing
+puts back what an inexact solve misses. A relative tolerance (relTol) is refused: the
+initial residual of a warm start measures the change since the last step, not the field.
 """
 
 from __future__ import annotations
