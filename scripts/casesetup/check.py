@@ -72,8 +72,9 @@ class Rule:
     kind : str
         ``scalar`` (a number), ``integer`` (a whole number), ``list`` (numbers, each
         checked against the bounds), ``vector`` (3 numbers, any values), ``word`` (one
-        of ``choices``), ``switch`` (on/off, yes/no, true/false), ``scalarOrWord``
-        (a number within the bounds, or one of ``choices``).
+        of ``choices``), ``words`` (a list, possibly empty, of ``choices``), ``switch``
+        (on/off, yes/no, true/false), ``scalarOrWord`` (a number within the bounds, or one
+        of ``choices``).
     gt, ge, lt, le : float, optional
         Bounds (for lists: of every entry).
     choices : tuple of str
@@ -205,7 +206,17 @@ RULES: tuple[Rule, ...] = (
     Rule("cfdDem/mode", "word", choices=("twoWay", "oneWay", "frozenAir")),
     # The run-time selectable drag models of coupling/src/dragModels.
     Rule("cfdDem/dragModel", "word", choices=("WenYuA", "WenYuB", "SchillerNaumann", "none")),
-    Rule("cfdDem/pressureGradientForce", "switch"),
+    # The run-time selectable coupling families of coupling/src (docs/coupling.md).
+    Rule("cfdDem/forces", "words", choices=("pressureGradient",)),
+    Rule("cfdDem/locate", "word", choices=("walk", "search")),
+    Rule("cfdDem/routing", "word", choices=("rankBoxes", "allRanks")),
+    Rule("cfdDem/voidFraction", "word", choices=("centre",)),
+    Rule(
+        "cfdDem/smoothingTolerance",
+        gt=0,
+        lt=1,
+        why="relative to the spread field (docs/coupling.md)",
+    ),
     Rule("cfdDem/particleDrag", "word", choices=("semiImplicit", "explicit")),
     Rule("cfdDem/smoothingLength", ge=0),
     Rule("cfdDem/minVoidFraction", gt=0, lt=1),
@@ -249,8 +260,9 @@ _AIR = """
     air/kEpsilonConstants cfd/mode cfd/nProcs
 """
 _COUPLING = """
-    cfdDem/mode cfdDem/dragModel cfdDem/pressureGradientForce cfdDem/particleDrag
-    cfdDem/smoothingLength cfdDem/minVoidFraction cfdDem/deltaT cfdDem/maxCo cfdDem/maxDeltaT
+    cfdDem/mode cfdDem/dragModel cfdDem/forces cfdDem/locate cfdDem/routing
+    cfdDem/voidFraction cfdDem/particleDrag cfdDem/smoothingLength
+    cfdDem/smoothingTolerance cfdDem/minVoidFraction cfdDem/deltaT cfdDem/maxCo cfdDem/maxDeltaT
     cfdDem/maxCourant
 """
 _SLUMP = """
@@ -357,6 +369,15 @@ def _apply(params: CaseParameters, name: str, value: Value, rule: Rule) -> None:
             what = "a number or " if kind == "scalarOrWord" else ""
             raise ParameterError(
                 f"{params.source}: parameter {name} = {value} must be {what}one of {choices}"
+            )
+    elif kind == "words":
+        items = [value] if isinstance(value, str) else value
+        if not isinstance(items, list) or not all(
+            isinstance(v, str) and v in rule.choices for v in items
+        ):
+            choices = ", ".join(rule.choices)
+            raise ParameterError(
+                f"{params.source}: parameter {name} = {value} must be a list of {choices}"
             )
     elif kind == "switch":
         if not isinstance(value, bool):
