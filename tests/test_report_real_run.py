@@ -13,6 +13,7 @@ import re
 from pathlib import Path
 
 from conftest import run
+from postprocessing.sections import SECTIONS
 from test_report_synthetic import html_references, run_cli
 
 
@@ -39,6 +40,7 @@ def test_report_of_a_real_air_run(case_copy) -> None:
     text = re.sub(r"iterations\s+\d+;", "iterations      100;", params.read_text(), count=1)
     params.write_text(text)
     metrics = report_of_real_run(case, ["air"])
-    assert set(metrics["skipped"]) == {"particles", "collisions", "rebound", "deposit"}
+    # an air-only run: every section but the air's says why it cannot be computed
+    assert set(metrics["skipped"]) == {name for name, _ in SECTIONS} - {"air"}
     air = metrics["air"]
     assert air["max_mach"] > 0 and air["exit_centre_velocity"] > 0

@@ -1,11 +1,15 @@
 """The stiff and extreme suite (`python -m studies stiff`): refusals and the stability verdict.
 
 - Each refusal path, on clones of cases/shotcrete (no compute: `casesetup check` runs
-  before any mesh or solver): contacts 100x stiffer and particles 10x smaller at the
-  case's DEM step 2.5e-6 s are refused by the time-step guard, whose message names the
-  parameter, its value, the limit and the step to use (SPEC section 7; its closed forms,
-  docs/dem_verification.md: Hertz contact particle-steel t_c / 20 = 5.17e-7 s stiff,
-  3.26e-7 s for 0.4 mm particles); inlet velocity x 2 and x 3 by the exit Mach number
+  before any mesh or solver): contacts 100x stiffer at the case's DEM step 3.125e-6 s are
+  refused by the time-step guard's Hertz limit, particles 10x smaller (coat and paste
+  film too) by its paste-film limit, each message naming the parameter, its value, the
+  limit and the step to use (SPEC section 7; closed forms, docs/dem_verification.md:
+  Hertz t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5) of two 4 mm particles head on at twice the
+  53.2 m/s impact bound, G = 2e9 Pa, nu 0.3: 1.226e-5 s, / 20 = 6.13e-7 s; the film
+  dashpot m/c of a 0.4 mm particle on the wall, c = 6 pi mu_p r^2 ln(h_L/h_a) / h_f with
+  mu_p 2 Pa s, h_L 0.15 mm, h_a 15 um, h_f 25 um: 5.07e-7 s, x 0.1 = 5.07e-8 s); inlet
+  velocity x 2 and x 3 by the exit Mach number
   (0.757 and 1.14 against air/maxExitMach 0.6: M = U_exit / 343 m/s with the mean exit
   speed 75 x 2 (or 3) x (50/38)^2 m/s).
 - The verdict of a finished run (`judge`), on outputs written in the real formats with
@@ -37,12 +41,12 @@ def studies(*args: str) -> subprocess.CompletedProcess:
 
 REFUSALS = {
     "stiffContacts": (
-        "dem/timeStep = 2.5e-06 s exceeds the Hertz contact particle-steel limit",
-        "use dem/timeStep <= 5.17e-07 s",
+        "dem/timeStep = 3.125e-06 s exceeds the Hertz contact particle-particle limit",
+        "use dem/timeStep <= 6.13e-07 s",
     ),
     "smallParticles": (
-        "dem/timeStep = 2.5e-06 s exceeds the Hertz contact particle-steel limit",
-        "use dem/timeStep <= 3.26e-07 s",
+        "dem/timeStep = 3.125e-06 s exceeds the paste film dashpot limit",
+        "use dem/timeStep <= 5.06e-08 s",
     ),
     "inletVelocity2x": (
         "parameter air/inletVelocity = 150 m/s gives an exit Mach number of 0.757",

@@ -6,8 +6,8 @@ Cases, each a clone of the coupled case with a few parameters changed:
   (contacts 100x stiffer) at the case's DEM step;
 - ``stiffContactsGuardStep``: the same at the time-step guard's proposed step for those
   materials (``cfdDem/deltaT``, ``maxDeltaT`` kept whole multiples of it);
-- ``smallParticles``: ``particles/diameters`` and ``particles/contactRadiusOffset`` / 10
-  (relaxation time ~100x shorter), ``particles/massRate`` / 1000 (the same number of
+- ``smallParticles``: ``particles/diameters``, ``particles/contactRadiusOffset`` and the
+  paste film (``paste/roughness``, ``paste/filmRange``) / 10 (relaxation time ~100x shorter), ``particles/massRate`` / 1000 (the same number of
   particles per second), at the case's DEM step;
 - ``smallParticlesGuardStep``: the same at the guard's proposed step;
 - ``denseInlet``: ``particles/massRate`` x 3 (the insertion raises its speed to keep the
@@ -110,12 +110,19 @@ def suite_levels(params: CaseParameters, end_time: float | None = None) -> list[
     diameters = [float(d) for d in params.get("particles/diameters")]
     rate = params.scalar("particles/massRate", gt=0)
     offset = params.scalar("particles/contactRadiusOffset", ge=0)
+    # The paste film is part of the coat: a geometrically similar particle scales it too.
+    film = {
+        key: float(f"{params.scalar(key, gt=0) / 10:.6g}")
+        for key in ("paste/roughness", "paste/filmRange")
+        if params.has(key)
+    }
     u_in = params.scalar("air/inletVelocity", gt=0)
     stiff = {"particles/shearModulus": 100 * g_p, "steel/shearModulus": 100 * g_s}
     small = {
         "particles/diameters": [float(f"{d / 10:.6g}") for d in diameters],
         "particles/contactRadiusOffset": float(f"{offset / 10:.6g}"),
         "particles/massRate": rate / 1000,
+        **film,
     }
     shared = {} if end_time is None else end_time_parameters(params, end_time)
     cases = {
