@@ -13,8 +13,9 @@ import re
 from pathlib import Path
 
 from conftest import run
-from postprocessing.sections import SECTIONS
 from test_report_synthetic import html_references, run_cli
+
+from postprocessing.sections import SECTIONS
 
 
 def report_of_real_run(case: Path, sections: list[str]) -> dict:

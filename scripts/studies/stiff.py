@@ -7,8 +7,9 @@ Cases, each a clone of the coupled case with a few parameters changed:
 - ``stiffContactsGuardStep``: the same at the time-step guard's proposed step for those
   materials (``cfdDem/deltaT``, ``maxDeltaT`` kept whole multiples of it);
 - ``smallParticles``: ``particles/diameters``, ``particles/contactRadiusOffset`` and the
-  paste film (``paste/roughness``, ``paste/filmRange``) / 10 (relaxation time ~100x shorter), ``particles/massRate`` / 1000 (the same number of
-  particles per second), at the case's DEM step;
+  paste film (``paste/roughness``, ``paste/filmRange``) / 10 (relaxation time ~100x
+  shorter), ``particles/massRate`` / 1000 (the same number of particles per second), at
+  the case's DEM step;
 - ``smallParticlesGuardStep``: the same at the guard's proposed step;
 - ``denseInlet``: ``particles/massRate`` x 3 (the insertion raises its speed to keep the
   solid fraction at ``particles/maxInletSolidFraction``);
