@@ -6,6 +6,8 @@
 SHELL := /bin/bash
 ENV := source scripts/env.sh
 CASE ?= cases/shotcrete
+# MPI ranks of `make run`: 2 on a machine with two or more cores, else serial.
+NP ?= $(shell [ "$$(nproc)" -ge 2 ] && echo 2 || echo 1)
 PYTEST_ARGS ?=
 
 .PHONY: deps build test run report lint clean-cache
@@ -19,8 +21,9 @@ build: deps
 test: build
 	$(ENV) && python -m pytest $(PYTEST_ARGS)
 
+# Resumes an interrupted run and skips what is up to date; FRESH=1 starts over.
 run: build
-	$(ENV) && $(CASE)/Allclean && $(CASE)/Allrun
+	$(ENV) && $(CASE)/Allrun -np $(NP) $(if $(FRESH),-fresh)
 
 report: deps
 	$(ENV) && python -m postprocessing report $(CASE)

@@ -60,5 +60,6 @@ def test_refuses_cfd_step_not_multiple_of_dem_step(case_copy) -> None:
     case = case_copy("freeFall")
     params = (case / "caseParameters").read_text()
     (case / "caseParameters").write_text(params.replace("deltaT          1e-3;", "deltaT 1.5e-5;"))
-    with pytest.raises(AssertionError, match="not a whole multiple of the DEM time step"):
+    # refused by the Allrun's check (casesetup.check) before the solver starts
+    with pytest.raises(AssertionError, match="must be a whole multiple of dem/timeStep"):
         run(["./Allrun"], case)

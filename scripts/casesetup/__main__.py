@@ -2,10 +2,11 @@
 
 Commands
 --------
-check CASE_DIR --run KIND [--np N]
+check CASE_DIR --run KIND [--np N] [--section-hashes]
     Refuse bad input before any compute (:mod:`casesetup.check`): every parameter a run
     of KIND (coupled, smoke, demOnly, slump, air) will use, on N MPI ranks; writes
-    nothing. Every Allrun runs it first.
+    nothing. Every Allrun runs it first. With --section-hashes, also one line
+    ``section-hash NAME HASH`` per parameter section (what the Allrun's steps record).
 dem-variables CASE_DIR
     Write ``CASE_DIR/DEM/caseParameters.lmp`` from ``CASE_DIR/caseParameters``, with the
     derived DEM quantities (:mod:`casesetup.dem_derived`); logs the insertion chosen.
@@ -28,7 +29,7 @@ import sys
 from pathlib import Path
 
 from casesetup import slump
-from casesetup.check import RUN_KINDS, check_case
+from casesetup.check import RUN_KINDS, check_case, run_control_hash, section_hashes
 from casesetup.coupling_checks import check_coupling
 from casesetup.errors import ParameterError
 from casesetup.insertion import insertion_plan
@@ -47,6 +48,7 @@ def main(argv: list[str] | None = None) -> int:
     chk.add_argument("case", type=Path)
     chk.add_argument("--run", required=True, choices=RUN_KINDS, help="what the Allrun runs")
     chk.add_argument("--np", type=int, default=1, help="MPI ranks of the run")
+    chk.add_argument("--section-hashes", action="store_true", help="print section hashes")
     dem = sub.add_parser("dem-variables", help="write DEM/caseParameters.lmp")
     dem.add_argument("case", type=Path)
     guard = sub.add_parser("check-timestep", help="check the DEM step against the guard")
@@ -63,6 +65,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "check":
             print(check_case(args.case, args.run, args.np).text())
+            if args.section_hashes:
+                params = load_parameters(args.case)
+                for name, digest in section_hashes(params).items():
+                    print(f"section-hash {name} {digest}")
+                print(f"run-control-hash {run_control_hash(params)}")
             return 0
         params = load_parameters(args.case)
         if args.command == "dem-variables":

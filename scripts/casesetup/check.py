@@ -33,6 +33,8 @@ Entries this module does not know are checked only for finiteness: new model sec
 from __future__ import annotations
 
 import fnmatch
+import hashlib
+import json
 import math
 import os
 import tempfile
@@ -56,6 +58,18 @@ CHOKED_MACH = 1.0
 RANDOM_CLOSE_PACKING = 0.64
 
 RUN_KINDS = ("coupled", "smoke", "demOnly", "slump", "air")
+
+# Run-control entries: how long a run goes and how often it writes. A change of these
+# does not make earlier set-up steps stale and lets a run resume (scripts/RunFunctions).
+RUN_CONTROL = (
+    "run/endTime",
+    "run/writeInterval",
+    "run/checkpointWallInterval",
+    "run/checkpointStopGrace",
+    "cfd/endTime",
+    "cfd/writeInterval",
+    "cfd/checkpointStopGrace",
+)
 
 # Environment variable that allows more MPI ranks than cores (Open MPI oversubscribes).
 OVERSUBSCRIBE_ENV = "SHOTCRETE_OVERSUBSCRIBE"
@@ -187,11 +201,14 @@ RULES: tuple[Rule, ...] = (
     Rule("timestepGuard/maxImpactSpeed", "scalarOrWord", gt=0, choices=("auto",)),
     _positive("run/endTime", "the simulated time"),
     _positive("run/writeInterval", "the output interval"),
+    Rule("run/checkpointWallInterval", ge=0, why="wall-clock seconds, 0: off"),
+    Rule("run/checkpointStopGrace", ge=0, why="wall-clock seconds"),
     Rule("cfd/mode", "word", choices=("steady", "transient")),
     Rule("cfd/nProcs", "integer", ge=1, why="MPI ranks of a parallel run"),
     _positive("cfd/deltaT"),
     _positive("cfd/endTime", "the simulated time"),
     _positive("cfd/writeInterval", "the output interval"),
+    Rule("cfd/checkpointStopGrace", ge=0, why="wall-clock seconds"),
     Rule("cfd/steady/iterations", "integer", ge=1),
     Rule("cfd/steady/residual*", gt=0, lt=1),
     Rule("cfd/steady/relaxation*", gt=0, le=1),
@@ -534,6 +551,24 @@ def _check_writable(case: Path) -> None:
         ) from exc
 
 
+def section_hashes(params: CaseParameters) -> dict[str, str]:
+    """A short content hash of each top-level section, without the :data:`RUN_CONTROL`
+    entries: what the Allrun's steps record as the parameters they were made from."""
+    out = {}
+    for section, value in params.entries.items():
+        if isinstance(value, dict):
+            value = {k: v for k, v in value.items() if f"{section}/{k}" not in RUN_CONTROL}
+        text = json.dumps(value, sort_keys=True, default=str)
+        out[str(section)] = hashlib.sha256(text.encode()).hexdigest()[:16]
+    return out
+
+
+def run_control_hash(params: CaseParameters) -> str:
+    """A short hash of the :data:`RUN_CONTROL` entries the file has."""
+    values = {name: params.get(name) for name in RUN_CONTROL if params.has(name)}
+    return hashlib.sha256(json.dumps(values, sort_keys=True).encode()).hexdigest()[:16]
+
+
 def check_case(case: str | Path, run: str, n_ranks: int = 1) -> CheckReport:
     """Check everything a run of kind ``run`` will use; raise on the first problem.
 
@@ -582,7 +617,10 @@ def check_case(case: str | Path, run: str, n_ranks: int = 1) -> CheckReport:
 
         slump.slump_scene(params)
     if run == "smoke":
+        from casesetup.coupling_checks import whole_dem_steps
+
         _check_smoke_particles(params)
+        whole_dem_steps(params, "cfd/deltaT", params.scalar("dem/timeStep"))
     if run == "air":
         from mesh import read_spec
 

@@ -49,7 +49,8 @@ class CouplingCheck:
         )
 
 
-def _whole_steps(params: CaseParameters, name: str, dem_dt: float) -> int:
+def whole_dem_steps(params: CaseParameters, name: str, dem_dt: float) -> int:
+    """The number of DEM steps in the step ``name``; refused unless a whole number."""
     value = params.scalar(name, gt=0)
     steps = round(value / dem_dt)
     if steps < 1 or abs(steps * dem_dt - value) > WHOLE_MULTIPLE_TOLERANCE * value:
@@ -65,8 +66,8 @@ def check_coupling(params: CaseParameters) -> CouplingCheck:
     from mesh import read_spec
 
     dem_dt = params.scalar("dem/timeStep", gt=0)
-    steps = _whole_steps(params, "cfdDem/deltaT", dem_dt)
-    _whole_steps(params, "cfdDem/maxDeltaT", dem_dt)
+    steps = whole_dem_steps(params, "cfdDem/deltaT", dem_dt)
+    whole_dem_steps(params, "cfdDem/maxDeltaT", dem_dt)
     max_courant = params.scalar("cfdDem/maxCourant", gt=0)
     params.scalar("cfdDem/maxCo", gt=0, lt=max_courant)
     params.scalar("cfdDem/minVoidFraction", gt=0, lt=1)
