@@ -1,7 +1,9 @@
 """Command line: ``python -m postprocessing report RUN_DIR`` and ``compare RUN_DIR... -o DIR``.
 
 Ends with a one-line summary; an unusable input prints one line naming the file and
-exits with status 1.
+exits with status 1. ``report --strict`` exits with status 3 when the run is incomplete
+(failed, killed, stopped at a checkpoint or never run: postprocessing.runstatus), after
+writing the report, whose headline says so either way.
 """
 
 from __future__ import annotations
@@ -13,6 +15,8 @@ from pathlib import Path
 from casesetup import ParameterError
 
 from postprocessing.errors import PostprocessingError
+
+EXIT_INCOMPLETE = 3
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -28,6 +32,9 @@ def _parser() -> argparse.ArgumentParser:
         help="times [s] of the particle renders (nearest snapshot)",
     )
     report.add_argument("--no-renders", action="store_true", help="skip the pyvista renders")
+    report.add_argument(
+        "--strict", action="store_true", help="exit with status 3 if the run is incomplete"
+    )
     compare = commands.add_parser("compare", help="put several runs side by side")
     compare.add_argument("run_dirs", type=Path, nargs="+")
     compare.add_argument("-o", "--output", type=Path, required=True, help="output directory")
@@ -52,7 +59,10 @@ def main(argv: list[str] | None = None) -> int:
                 render_times=tuple(args.times) if args.times else None,
                 renders=not args.no_renders,
             )
-            print(build_report(args.run_dir, options).summary())
+            result = build_report(args.run_dir, options)
+            print(result.summary())
+            if args.strict and not result.status.complete:
+                return EXIT_INCOMPLETE
         else:
             from postprocessing.compare import compare_runs
 

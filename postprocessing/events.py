@@ -4,7 +4,15 @@ Each rank's file is one JSON header line, then packed little-endian records whos
 dtype the header gives (``record``: list of ``[name, dtype]``). Field names, dtypes and
 kind numbers are taken from the header, never assumed; the kind table of docs/formats.md
 is used only when a header carries no ``kinds``. A file still named ``.part`` (the run
-has not ended cleanly) is read up to its last whole record and reported as incomplete.
+has not ended cleanly) is read up to its last whole record and reported as incomplete;
+when a rank has both a ``.bin`` and a ``.bin.part``, the newer file (modification time)
+is read: newest data wins, a stale complete file never hides a newer partial one.
+
+Records are checked for plausibility before anything is computed from them, and a
+garbage record is refused naming the file and the record's index: a kind the header
+does not declare, a non-finite number in any field, a time outside the run (below 0 or
+after its end time), a contact duration below 0 or longer than the run, a negative
+particle id.
 """
 
 from __future__ import annotations
@@ -78,17 +86,64 @@ class EventStream:
         return self.records[self.records["kind"] == self.kinds[name]]
 
 
+# Records of these kinds are contacts; value3 is their duration [s].
+CONTACT_KINDS = ("particleParticle", "particleNozzleWall", "particleSprayedWall")
+
+
 def find_event_files(events_dir: Path) -> list[Path]:
-    """One event file per rank of ``events_dir`` (``events.<rank>.bin``, else ``.bin.part``)."""
+    """One event file per rank of ``events_dir``: ``events.<rank>.bin`` or ``.bin.part``,
+    the newer of the two when both exist."""
     if not events_dir.is_dir():
         return []
     by_rank: dict[int, Path] = {}
     for path in sorted(events_dir.iterdir()):
         match = EVENT_FILE_PATTERN.match(path.name)
-        # A complete file wins over a left-over .part of the same rank.
-        if match and (int(match.group(1)) not in by_rank or not match.group(2)):
-            by_rank[int(match.group(1))] = path
+        if not match:
+            continue
+        rank = int(match.group(1))
+        if rank not in by_rank or path.stat().st_mtime_ns > by_rank[rank].stat().st_mtime_ns:
+            by_rank[rank] = path
     return [by_rank[rank] for rank in sorted(by_rank)]
+
+
+def check_plausible(
+    path: Path, records: np.ndarray, kinds: dict[str, int], end_time: float | None
+) -> None:
+    """Refuse a garbage record of ``path`` (see the module docstring).
+
+    Raises
+    ------
+    CorruptInputError
+        Names the file, the record's index in it and what is wrong.
+    """
+    if not records.size:
+        return
+
+    def refuse(mask: np.ndarray, what: str) -> None:
+        bad = np.flatnonzero(mask)
+        if bad.size:
+            i = int(bad[0])
+            record = {name: records[name][i].item() for name in records.dtype.names}
+            raise CorruptInputError(
+                path, f"record {i} ({bad.size} such records): {what}; record {record}"
+            )
+
+    known = np.array(sorted(kinds.values()))
+    refuse(~np.isin(records["kind"], known), f"kind not declared by the header {kinds}")
+    for name in records.dtype.names:
+        if records.dtype[name].kind == "f":
+            refuse(~np.isfinite(records[name]), f"{name} is not a finite number")
+    time = records["time"]
+    refuse(time < 0, "time before the start of the run")
+    if end_time is not None:
+        slack = 1e-9 * max(1.0, end_time)
+        refuse(time > end_time + slack, f"time after the end of the run ({end_time:g} s)")
+    contact = np.isin(records["kind"], [kinds[k] for k in CONTACT_KINDS if k in kinds])
+    duration = records["value3"]
+    refuse(contact & (duration < 0), "negative contact duration")
+    if end_time is not None:
+        refuse(contact & (duration > end_time + 1e-9), "contact longer than the run")
+    refuse(records["idI"] < 0, "negative particle id")
 
 
 def read_event_file(path: Path) -> tuple[dict, np.ndarray]:
@@ -145,8 +200,10 @@ def read_event_file(path: Path) -> tuple[dict, np.ndarray]:
     return header, records
 
 
-def read_events(paths: Sequence[Path], progress: bool = True) -> EventStream:
-    """Read every rank's event file and merge them in time order.
+def read_events(
+    paths: Sequence[Path], progress: bool = True, end_time: float | None = None
+) -> EventStream:
+    """Read every rank's event file, check its records and merge them in time order.
 
     Parameters
     ----------
@@ -154,6 +211,8 @@ def read_events(paths: Sequence[Path], progress: bool = True) -> EventStream:
         One file per rank (as found by `find_event_files`).
     progress : bool, default: True
         Show a progress bar when standard error is a terminal.
+    end_time : float, optional
+        The run's end time [s]: no record may be later (`check_plausible`).
 
     Returns
     -------
@@ -164,8 +223,9 @@ def read_events(paths: Sequence[Path], progress: bool = True) -> EventStream:
     MissingInputError
         A rank's file is missing (headers give ``nRanks``).
     CorruptInputError
-        A file is malformed (see `read_event_file`) or the ranks' headers disagree on
-        the record layout or the kind table.
+        A file is malformed (see `read_event_file`), holds an implausible record
+        (`check_plausible`), or the ranks' headers disagree on the record layout or
+        the kind table.
     """
     from tqdm import tqdm
 
@@ -190,6 +250,8 @@ def read_events(paths: Sequence[Path], progress: bool = True) -> EventStream:
             )
     declared = headers[0].get("kinds")
     kinds = {str(n): int(k) for k, n in declared.items()} if declared else dict(DOCUMENTED_KINDS)
+    for path, records in zip(paths, parts, strict=True):
+        check_plausible(path, records, kinds, end_time)
     records = np.concatenate(parts)
     records = records[np.argsort(records["time"], kind="stable")]
     return EventStream(

@@ -25,11 +25,15 @@ from postprocessing.html import write_index
 from postprocessing.reference import PAPER
 from postprocessing.rundata import ReportOptions, RunData
 from postprocessing.runinfo import source_revision
+from postprocessing.runstatus import RunStatus, run_status
 from postprocessing.sections import SECTIONS, Section, SkipSection, run_section
 
 REPORT_FORMAT = "shotcrete-report"
 REPORT_VERSION = 1
 REPORT_DIR = "report"
+# What metrics.json keeps of each ledger attempt (scripts/runcontrol/ledger.py).
+ATTEMPT_KEYS = ("attempt", "step", "started", "resumedFrom", "status", "reached", "wallTime",
+                "nProcs", "revision")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -46,6 +50,8 @@ class ReportResult:
         Section -> why it was skipped.
     warnings : list of str
         What the reader must know about the inputs (failed logs, incomplete files).
+    status : RunStatus
+        Whether the run is complete (the report's headline).
     figures : int
         PNG files written.
     seconds : float
@@ -56,6 +62,7 @@ class ReportResult:
     sections: list[str]
     skipped: dict[str, str]
     warnings: list[str]
+    status: RunStatus
     figures: int
     seconds: float
 
@@ -71,6 +78,7 @@ class ReportResult:
                 else ""
             )
             + (f"; skipped {skipped}" if skipped else "")
+            + ("" if self.status.complete else f"; {self.status.headline}")
         )
 
 
@@ -105,10 +113,13 @@ def build_report(run_dir: str | Path, options: ReportOptions | None = None) -> R
             except SkipSection as reason:
                 skipped[key] = str(reason)
         sections.insert(0, run_section(run, scratch))
-        warnings = _warnings(run)
+        status = run_status(run.path, run.info)
+        warnings = _warnings(run, status)
         title = f"Shotcrete CFD-DEM report: {run.path.name}"
+        if not status.complete:
+            title += " (INCOMPLETE RUN)"
         write_index(scratch / "index.html", title, sections, skipped, warnings)
-        metrics = _metrics(run, sections, skipped, warnings)
+        metrics = _metrics(run, sections, skipped, warnings, status)
         _write_json(scratch / "metrics.json", metrics)
         _publish(scratch, run.path / REPORT_DIR)
     except BaseException:
@@ -120,13 +131,15 @@ def build_report(run_dir: str | Path, options: ReportOptions | None = None) -> R
         sections=[s.key for s in sections],
         skipped=skipped,
         warnings=warnings,
+        status=status,
         figures=figures,
         seconds=time.perf_counter() - start,
     )
 
 
-def _warnings(run: RunData) -> list[str]:
-    warnings = [f"{p}: still being written (.part), not read" for p in run.incomplete_snapshots]
+def _warnings(run: RunData, status: RunStatus) -> list[str]:
+    warnings = [status.headline] if not status.complete else []
+    warnings += [f"{p}: still being written (.part), not read" for p in run.incomplete_snapshots]
     if run.events is not None:
         warnings += [
             f"{p}: run did not end cleanly (.part); read up to its last whole record"
@@ -138,14 +151,29 @@ def _warnings(run: RunData) -> list[str]:
     return warnings
 
 
+def _provenance(status: RunStatus) -> dict[str, Any] | None:
+    """What produced the run: revision, builds and parameter hash of its last attempt."""
+    if not status.attempts:
+        return None
+    last = status.attempts[-1]
+    return {key: last.get(key) for key in ("revision", "builds", "parameters")}
+
+
 def _metrics(
-    run: RunData, sections: list[Section], skipped: dict[str, str], warnings: list[str]
+    run: RunData,
+    sections: list[Section],
+    skipped: dict[str, str],
+    warnings: list[str],
+    status: RunStatus,
 ) -> dict[str, Any]:
     metrics: dict[str, Any] = {
         "format": REPORT_FORMAT,
         "version": REPORT_VERSION,
         "generated": datetime.now(UTC).isoformat(timespec="seconds"),
         "generator": {"revision": source_revision()},
+        "status": {"complete": status.complete, "reasons": status.reasons},
+        "provenance": _provenance(status),
+        "attempts": [{key: a.get(key) for key in ATTEMPT_KEYS} for a in status.attempts],
         "caseParameters": dict(run.parameters.flat()) if run.parameters is not None else None,
         "sections": [s.key for s in sections],
         "skipped": skipped,

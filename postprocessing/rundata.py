@@ -136,7 +136,20 @@ class RunData:
         """The merged event stream, or None when the run wrote no event file."""
         if not self.event_paths:
             return None
-        return read_events(self.event_paths, progress=self.options.progress)
+        return read_events(
+            self.event_paths, progress=self.options.progress, end_time=self.run_end_time
+        )
+
+    @cached_property
+    def run_end_time(self) -> float | None:
+        """The end time the run was set up for (``run/endTime``, else ``cfd/endTime``) [s]."""
+        for name in ("run/endTime", "cfd/endTime"):
+            if self.parameters is not None and self.parameters.has(name):
+                try:
+                    return self.parameters.scalar(name, gt=0)
+                except ParameterError:
+                    return None
+        return None
 
     @cached_property
     def arrivals(self) -> ArrivalsRebounds | None:
