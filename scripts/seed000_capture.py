@@ -1,15 +1,18 @@
-"""Capture of mortar on the bare target wall, against the contact-bond strength.
+"""Capture of mortar on the bare target wall, against the contact-bond strength: a diagnostic.
 
-Seed 000's bond strengths are not printed; they came from trial and error (section
-2.2(2)). The one behaviour the seed states about them is that at the start of shooting
-only mortar remains on the target (section 1). This script measures that behaviour in the
-scene's own model: balls of each mortar class, placed just in front of the bare target
-wall of CASE (far enough apart not to meet), are shot at it at SPEED in the scene's spread
-of directions; after 3 ms a ball is *captured* when it holds an intact contact bond to a
-wall ball. For each strength S (normal = shear) the captured fraction per class is
-printed and written to ``CASE/DEM/capture/capture.json``. The case's ``contactBond``
-strengths are chosen by hand from this table (docs/seed000.md section 3): the smallest
-round S that captures at least 95 % of every class at 1.2 x the sweep's highest speed.
+This script measures one behaviour of the scene's model: balls of each mortar class,
+placed just in front of the bare target wall of CASE (far enough apart not to meet), are
+shot at it at SPEED in the scene's spread of directions; after 3 ms a ball is *captured*
+when it holds an intact contact bond to a wall ball. For each strength S (normal =
+shear) the captured fraction per class is printed and written to
+``CASE/DEM/capture/capture.json``.
+
+It is a diagnostic, not a calibration, and sets no parameter: the bond strengths are
+calibrated on the mix's slump (seed 000 Table 1, ``scripts/seed000_slump.py``,
+docs/seed000.md section 3). Seed 000 says that at the start of shooting only mortar
+remains on the target (section 1), a result of the paper, which the developers' guide
+forbids tuning to; the table shows what strength an impact needs against what the slump
+gives.
 
     python scripts/seed000_capture.py CASE [--speed V] [--strengths S ...] [--repeats N]
 

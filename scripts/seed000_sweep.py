@@ -9,6 +9,7 @@ distance and against pressure, total / mortar / aggregate, seed 000's values bes
 comparison only) are written to the runs directory, and a Markdown table to stdout.
 
     python scripts/seed000_sweep.py [--level quick|full] [--seeds N] [--runs DIR] [--force]
+        [--sweep both|distance|pressure]
 
 With ``--seeds N`` each point runs N times with different random seeds of the segments
 (``shooting/randomSeed``); the table and the plot give the mean and its standard error
@@ -58,10 +59,16 @@ GENERATED = (
 )
 
 
-def points() -> list[tuple[float, float]]:
-    """(distance, pressure) of the two sweeps, each once."""
-    out = [(d, REFERENCE_PRESSURE) for d in DISTANCES]
-    out += [(REFERENCE_DISTANCE, p) for p in PRESSURES if p != REFERENCE_PRESSURE]
+def points(sweeps: str = "both") -> list[tuple[float, float]]:
+    """(distance, pressure) of the two sweeps (or of one: ``distance``, ``pressure``),
+    each point once."""
+    out = [(d, REFERENCE_PRESSURE) for d in DISTANCES] if sweeps != "pressure" else []
+    if sweeps != "distance":
+        out += [
+            (REFERENCE_DISTANCE, p)
+            for p in PRESSURES
+            if p != REFERENCE_PRESSURE or sweeps == "pressure"
+        ]
     return out
 
 
@@ -175,13 +182,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", type=int, default=1)
     parser.add_argument("--runs", type=Path)
     parser.add_argument("--force", action="store_true")
+    parser.add_argument("--sweep", choices=("both", "distance", "pressure"), default="both")
     args = parser.parse_args(argv)
     runs = (args.runs or CASE / "sweeps" / args.level).resolve()
     runs.mkdir(parents=True, exist_ok=True)
     base_seed = int(load_parameters(CASE).scalar("shooting/randomSeed"))
     combined = []
     every_run = []
-    for distance, pressure in points():
+    for distance, pressure in points(args.sweep):
         rows = []
         for k in range(args.seeds):
             directory = runs / f"{name(distance, pressure)}_s{k}"

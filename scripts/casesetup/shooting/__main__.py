@@ -8,6 +8,13 @@ check CASE_DIR
 prepare CASE_DIR
     ``check``, then write ``DEM/contactTables.lmp`` (the contact family's tables) and
     ``DEM/shooting/`` (target wall, segments, ``segments.json``; :mod:`.particles`).
+slump-prepare CASE_DIR
+    The slump test of the scene's concrete (:mod:`.slump`): check the step, then write
+    the LIGGGHTS variables, contact tables, particle templates, cone and floor.
+slump-report CASE_DIR
+    Measure slump and spread of a finished slump run; write ``slumpResult.json``.
+slump-scene CASE_DIR
+    Print the scene case whose concrete the slump case tests (``concrete/scene``).
 """
 
 from __future__ import annotations
@@ -18,10 +25,13 @@ from pathlib import Path
 
 from casesetup.errors import ParameterError
 from casesetup.liggghts_variables import write_atomic
-from casesetup.parameters import load_parameters
+from casesetup.parameters import CaseParameters, load_parameters
 from casesetup.shooting.contacts import check_time_step, contact_tables
 from casesetup.shooting.particles import write_particles
 from casesetup.shooting.plan import shooting_plan
+from casesetup.shooting.slump import prepare as prepare_slump
+from casesetup.shooting.slump import report as slump_report
+from casesetup.shooting.slump import scene_case
 
 EXIT_BAD_INPUT = 2
 EXIT_UNSAFE_STEP = 3
@@ -33,11 +43,16 @@ def main(argv: list[str] | None = None) -> int:
     for name, text in (
         ("check", "print the shooting plan and check the time step"),
         ("prepare", "check, then write the contact tables and the particle data files"),
+        ("slump-prepare", "slump test of the scene's concrete: check, write the inputs"),
+        ("slump-report", "measure slump and spread, write slumpResult.json"),
+        ("slump-scene", "print the scene case whose concrete the slump case tests"),
     ):
         sub.add_parser(name, help=text).add_argument("case", type=Path)
     args = parser.parse_args(argv)
     try:
         params = load_parameters(args.case)
+        if args.command.startswith("slump-"):
+            return _slump(args.command, params, args.case)
         print(shooting_plan(params).summary())
         check = check_time_step(params)
         print(check.report())
@@ -57,6 +72,26 @@ def main(argv: list[str] | None = None) -> int:
     except (ParameterError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    return 0
+
+
+def _slump(command: str, params: CaseParameters, case: Path) -> int:
+    if command == "slump-scene":
+        print(scene_case(params))
+        return 0
+    if command == "slump-report":
+        result = slump_report(params, case)
+        print(
+            f"slump {result.slump * 1e3:.1f} mm, spread {result.spread * 1e3:.1f} mm "
+            f"(cone {result.coneHeight * 1e3:g} mm high, level {result.level})"
+        )
+        return 0
+    check, files = prepare_slump(params, case)
+    print(check.report())
+    if not check.ok:
+        print(f"error: {params.source}: {check.refusal()}", file=sys.stderr)
+        return EXIT_UNSAFE_STEP
+    print("wrote " + ", ".join(str(f.relative_to(case)) for f in files))
     return 0
 
 

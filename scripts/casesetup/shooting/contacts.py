@@ -25,7 +25,14 @@ zeta^2) - zeta)): the normal mode (omega0, zeta = beta_n) and the tangential mod
 rolling sphere, whose contact point moves with the mass m_t = (2/7) m_eff (omega_t =
 sqrt(K_s / m_t), zeta = beta_s sqrt(m_eff / m_t), the dashpot being 2 beta_s
 sqrt(m_eff K_s)); the overlap of a head-on impact at the highest speed, v sqrt(m_eff /
-K), must stay below ``dem/maxOverlapFraction`` of the smaller radius.
+K), must stay below ``dem/maxOverlapFraction`` of the smaller radius. A ball held by Z
+bonded contacts (no tension cut-off) is one oscillator of stiffness Z K and damping Z
+eta: omega_Z = sqrt(Z) omega0, zeta_Z = sqrt(Z) beta_n, and the step must stay below
+its explicit limit, omega_Z dt <= 2 (sqrt(1 + zeta_Z^2) - zeta_Z), with Z =
+``dem/bondedCoordination`` for every pair that bonds (found in the slump test: the
+settled fill, Z ~ 6, gained 1.9 J of kinetic energy in 0.02 s from its overdamped
+beta_n = 3 bonds at a step the single contact allowed; unbonded contacts are bounded by
+the no-tension cut-off).
 """
 
 from __future__ import annotations
@@ -243,22 +250,36 @@ class StepCheck:
 
 def check_time_step(params: CaseParameters) -> StepCheck:
     """Contact times and impact overlaps of every pair of size classes (docstring above)."""
-    mix = mix_from_parameters(params)
     plan = shooting_plan(params)
+    g = math.hypot(*params.vector("dem/gravity"))
+    v_max = plan.velocity + g * plan.flight_time  # speed plus what gravity adds on the way
+    return check_contacts(params, v_max, plan.end_time, plan.target_ball_diameter / 2)
+
+
+def check_contacts(
+    params: CaseParameters,
+    v_max: float,
+    end_time: float,
+    wall_ball_radius: float | None,
+    rigid_wall: str = "backing",
+) -> StepCheck:
+    """The time-step check (docstring above) for impacts up to ``v_max``, the
+    accelerator's stiffening at ``end_time``, against rigid walls (type 4; the backing,
+    or the slump test's cone and floor) and, unless ``wall_ball_radius`` is None, the
+    target wall's balls (type 3); ``rigid_wall`` names the rigid walls in the report."""
+    mix = mix_from_parameters(params)
     tables = contact_tables(params)
     dt = params.scalar("dem/timeStep", gt=0)
     required = params.scalar("dem/stepsPerContact", ge=1)
     max_overlap = params.scalar("dem/maxOverlapFraction", gt=0, lt=1)
-    f_k = accelerator(tables.stiffness_gain, tables.accelerator_time, plan.end_time)
-    g = math.hypot(*params.vector("dem/gravity"))
-    v_max = plan.velocity + g * plan.flight_time  # speed plus what gravity adds on the way
+    coordination = params.scalar("dem/bondedCoordination", ge=1)
+    f_k = accelerator(tables.stiffness_gain, tables.accelerator_time, end_time)
 
     balls: list[tuple[str, int, float, float]] = []  # (label, type, radius, mass or inf)
     for kind in KINDS:
         grading = mix.grading(kind)
         for d, m in zip(grading.diameters, grading.masses(), strict=True):
             balls.append((f"{kind} {d * 1e3:g} mm", TYPES[kind], d / 2, m))
-    wall = (f"wall ball {plan.target_ball_diameter * 1e3:g} mm", 3, plan.target_ball_diameter / 2)
 
     shortest = ContactLimit("", math.inf, 0.0)
     largest = ContactLimit("", math.inf, 0.0)
@@ -272,14 +293,17 @@ def check_time_step(params: CaseParameters) -> StepCheck:
         beta = tables.damping[ta - 1][tb - 1]
         omega_t = math.sqrt(ks * f_k / (ROLLING_MASS * meff))
         zeta_t = tables.shear_damping[ta - 1][tb - 1] / math.sqrt(ROLLING_MASS)
+        steps = [
+            (math.sqrt(1 + beta**2) - beta) / omega,
+            (math.sqrt(1 + zeta_t**2) - zeta_t) / omega_t,
+        ]
+        if tables.bond_formation[ta - 1][tb - 1]:
+            zeta_z = math.sqrt(coordination) * beta
+            steps.append(
+                2 * (math.sqrt(1 + zeta_z**2) - zeta_z) / (math.sqrt(coordination) * omega)
+            )
         limit = ContactLimit(
-            label,
-            math.pi / omega,
-            v_max * math.sqrt(meff / k) / r_min,
-            min(
-                (math.sqrt(1 + beta**2) - beta) / omega,
-                (math.sqrt(1 + zeta_t**2) - zeta_t) / omega_t,
-            ),
+            label, math.pi / omega, v_max * math.sqrt(meff / k) / r_min, min(steps)
         )
         if limit.contact_time < shortest.contact_time:
             shortest = limit
@@ -298,10 +322,12 @@ def check_time_step(params: CaseParameters) -> StepCheck:
         k, k_s = series(kn(ta, ra), kn(tb, rb)), series(ks(ta, ra), ks(tb, rb))
         consider(f"{la} - {lb}", ta, tb, k, k_s, ma * mb / (ma + mb), min(ra, rb))
     for la, ta, ra, ma in balls:
-        k, k_s = series(kn(ta, ra), kn(3, wall[2])), series(ks(ta, ra), ks(3, wall[2]))
-        consider(f"{la} - {wall[0]}", ta, 3, k, k_s, ma, min(ra, wall[2]))
+        if wall_ball_radius is not None:
+            rw = wall_ball_radius
+            k, k_s = series(kn(ta, ra), kn(3, rw)), series(ks(ta, ra), ks(3, rw))
+            consider(f"{la} - wall ball {2e3 * rw:g} mm", ta, 3, k, k_s, ma, min(ra, rw))
         k, k_s = series(kn(ta, ra), None), series(ks(ta, ra), None)
-        consider(f"{la} - backing", ta, 4, k, k_s, ma, ra)
+        consider(f"{la} - {rigid_wall}", ta, 4, k, k_s, ma, ra)
     steps = shortest.contact_time / dt
     return StepCheck(
         time_step=dt,
