@@ -144,7 +144,9 @@ def combine(runs: list[dict]) -> dict:
     out = {k: runs[0][k] for k in ("distance", "pressure", "velocity")}
     out["seeds"] = n
     for key in ("thickness", "aggregateFraction", "wallTime", "cpuTime"):
-        out[key] = float(np.mean([r[key] for r in runs]))
+        # aggregateFraction is None for a run without deposit
+        values = [r[key] for r in runs if r[key] is not None]
+        out[key] = float(np.mean(values)) if values else None
     out["loadBefore"] = min(r["loadBefore"] for r in runs)
     out["loadAfter"] = max(r["loadAfter"] for r in runs)
     out["rebound"], out["reboundError"] = {}, {}
@@ -158,6 +160,10 @@ def combine(runs: list[dict]) -> dict:
     return out
 
 
+def _fraction(value: float | None) -> str:
+    return "no deposit" if value is None else f"{value:.3f}"
+
+
 def table(points_: list[dict]) -> str:
     lines = [
         "| distance [m] | pressure [MPa] | v [m/s] | rebound total | mortar | aggregate | "
@@ -169,7 +175,7 @@ def table(points_: list[dict]) -> str:
         cells = " | ".join(f"{reb[k]:.3f} +/- {err[k]:.3f}" for k in KINDS)
         lines.append(
             f"| {p['distance']:g} | {p['pressure'] * 1e-6:g} | {p['velocity']:.3g} | {cells} | "
-            f"{p['thickness'] * 1e3:.1f} | {p['aggregateFraction']:.3f} | "
+            f"{p['thickness'] * 1e3:.1f} | {_fraction(p['aggregateFraction'])} | "
             f"{p['wallTime']:.0f} | {p['cpuTime']:.0f} | "
             f"{p['loadBefore']:.1f}-{p['loadAfter']:.1f} |"
         )
