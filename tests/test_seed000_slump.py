@@ -104,7 +104,10 @@ def test_curve_on_a_tiny_cone(tmp_path: Path) -> None:
         case,
         {
             "slumpTest/levels/quick/scale": 0.2,
-            # the 6 mm aggregate ball is stiffer than the 8 mm one it replaces
+            # soft balls for a long step (the invariants below hold at any stiffness:
+            # they compare the bonds with the weight); the 6 mm aggregate ball is stiffer
+            # than the 8 mm one it replaces
+            "slumpTest/levels/quick/ballModulusScale": 0.04,
             "slumpTest/levels/quick/timeStep": 6e-6,
             "slumpTest/passTime": 0.2,
             "slumpTest/settleTime": 0.06,

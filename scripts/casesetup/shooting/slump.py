@@ -23,11 +23,11 @@ Differences from the scene, each for a reason:
   fill bonds on the next step (the mortar's paste joins all its neighbours), and every
   contact made in the flow bonds on its first step, the scene's rule;
 - the level's ``ballModulusScale`` (s_E) multiplies both kinds' ball moduli, with the
-  level's own ``timeStep``. The slump is quasi-static: contact forces are set by the
-  weight and the bond strengths (a bond breaks at a force, S A), not by the stiffness,
-  as long as the overlaps stay small against the particle; the damping ratios keep the
-  restitution. A softer ball moves only the overlaps (x 1 / s_E) and the contact time
-  (x s_E^-1/2, hence the step); docs/seed000.md compares two scales.
+  level's own ``timeStep``. The case uses 1 (the scene's moduli): a bond breaks at a
+  force, but which contacts bond depends on the stiffness (the settled fill's contacts
+  bond when the bonds switch on, and softer balls overlap more and touch more
+  neighbours), and s_E = 0.04 moved the slump's threshold strength by a factor 2-4
+  (docs/seed000.md section 3). Other values serve tests and studies.
 
 The LIGGGHTS inputs are ``liggghts_inputs/mortarAggregate/in.slumpFill`` (fill, settle,
 strike off: ``DEM/slumpFill.data``) and ``in.slump`` (bonds, settle, lift, flow); the
