@@ -28,6 +28,7 @@ Description
 #include "cfdDemCoupling.H"
 #include "couplingLog.H"
 #include "particleTracks.H"
+#include "demCheckpoint.H"
 
 int main(int argc, char *argv[])
 {
@@ -43,6 +44,7 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "createDEM.H"
     #include "createCoupling.H"
+    #include "createCheckpoint.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -54,6 +56,7 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
+        #include "beginCheckpointStep.H"
         #include "setCouplingDeltaT.H"
 
         ++runTime;
@@ -87,10 +90,12 @@ int main(int argc, char *argv[])
         #include "checkState.H"
 
         runTime.write();
+        checkpoint.write(CoNum, nDemSteps);
         runTime.printExecutionTime(Info);
     }
 
     log.writeSummary(coupling, timeCFD, timeDEM, dem->nGlobal());
+    #include "stopAtCheckpoint.H"
 
     // The DEM input's closing commands (e.g. renaming its .part outputs),
     // only after a clean end of the run.

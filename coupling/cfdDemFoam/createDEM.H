@@ -33,6 +33,11 @@ std::vector<std::pair<std::string, std::string>> demVariables;
         demVariables.emplace_back(e.keyword(), vars.get<string>(e.keyword()).expand());
     }
     demVariables.emplace_back("caseDir", runTime.globalPath());
+    // a run that starts from a checkpoint reads LIGGGHTS's restart of it
+    for (const auto& var : demCheckpoint::demVariables(runTime))
+    {
+        demVariables.push_back(var);
+    }
 }
 
 Info<< "Starting LIGGGHTS on " << demInput << nl << endl;
@@ -49,12 +54,20 @@ std::unique_ptr<shotcrete::liggghtsEngine> dem
 // The CFD step must hold a whole number of DEM steps. With adjustTimeStep the
 // solver picks that number each step from the Courant number (setCouplingDeltaT.H).
 const scalar demDeltaT = dem->timeStep();
-label nDemSteps = std::lround(runTime.deltaTValue()/demDeltaT);
+// (a run resumed from a checkpoint goes on with the DEM steps of the step before)
+const label resumedDemSteps = demCheckpoint::demSteps(runTime);
+label nDemSteps =
+    resumedDemSteps > 0
+  ? resumedDemSteps
+  : label(std::lround(runTime.deltaTValue()/demDeltaT));
 if
 (
-    nDemSteps < 1
- || mag(nDemSteps*demDeltaT - runTime.deltaTValue())
-  > 1e-9*runTime.deltaTValue()
+    resumedDemSteps < 0
+ && (
+        nDemSteps < 1
+     || mag(nDemSteps*demDeltaT - runTime.deltaTValue())
+      > 1e-9*runTime.deltaTValue()
+    )
 )
 {
     FatalErrorInFunction

@@ -23,6 +23,8 @@
 #include "fix_property_atom.h"
 #include "fix_property_global.h"
 #include "force.h"
+#include "input.h"
+#include "variable.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -159,7 +161,9 @@ FixCollisionEvents::FixCollisionEvents(LAMMPS *lmp, int narg, char **arg) :
     std::ostringstream name;
     name << prefix << "." << comm->me << ".bin";
     path_ = name.str();
-    openFile();
+    restart_global = 1;
+    // a run read from a restart file continues the file in restart()
+    if (!modify->have_restart_data(this)) openFile();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -170,6 +174,7 @@ FixCollisionEvents::~FixCollisionEvents()
     if (!file_) return;
     flushBuffer();
     fclose(file_);
+    if (input->variable->find(const_cast<char *>("runIncomplete")) >= 0) return;
     const std::string part = path_ + ".part";
     if (rename(part.c_str(), path_.c_str()) != 0)
         error->warning(FLERR, ("fix collision/events: could not rename " + part).c_str());
@@ -182,7 +187,7 @@ void FixCollisionEvents::post_create()
     // property/atom fixes may not be added from a fix constructor (the fix list is
     // being extended there): add them here
     const char *flagArgs[9] = {"collisionEventsFlags_", "all", "property/atom",
-                               "collisionEventsFlags", "scalar", "no", "yes", "no", "0"};
+                               "collisionEventsFlags", "scalar", "yes", "yes", "no", "0"};
     if (!modify->find_fix_property("collisionEventsFlags", "property/atom", "scalar", 0, 0, style, false))
         modify->add_fix_property_atom(9, const_cast<char **>(flagArgs), style);
     flags_ = static_cast<FixPropertyAtom *>(
@@ -197,7 +202,7 @@ void FixCollisionEvents::post_create()
         args.push_back("property/atom");
         args.push_back(WALL_PROPERTY[w]);
         args.push_back("vector");
-        args.push_back("no");
+        args.push_back("yes");  // restart
         args.push_back("no");
         args.push_back("no");
         for (int s = 0; s < N_CONTACT_SLOTS; s++) args.push_back("0");
@@ -290,6 +295,60 @@ void FixCollisionEvents::openFile()
     fwrite(header.data(), 1, header.size(), file_);
     fflush(file_);
     committed_ = ftell(file_);
+}
+
+// the file of a run read from a restart file: as it was at the checkpoint
+void FixCollisionEvents::resumeFile(long offset)
+{
+    const std::string part = path_ + ".part";
+    // a run that ended cleanly renamed its file; it goes on now
+    if (access(part.c_str(), F_OK) != 0 && access(path_.c_str(), F_OK) == 0 &&
+        rename(path_.c_str(), part.c_str()) != 0)
+        error->one(FLERR, ("fix collision/events: cannot rename " + path_ + " to resume it").c_str());
+    file_ = fopen(part.c_str(), "r+b");
+    if (!file_) error->one(FLERR, ("fix collision/events: cannot open " + part + " to resume it").c_str());
+    fseek(file_, 0, SEEK_END);
+    if (ftell(file_) < offset)
+    {
+        std::ostringstream msg;
+        msg << "fix collision/events: " << part << " has " << ftell(file_) << " bytes, the restart file"
+            << " expects at least " << offset << ": not the event file of this checkpoint";
+        error->one(FLERR, msg.str().c_str());
+    }
+    if (ftruncate(fileno(file_), offset) != 0)
+        error->one(FLERR, "fix collision/events: cannot truncate the event file");
+    fseek(file_, offset, SEEK_SET);
+    committed_ = offset;
+}
+
+// restart file: every rank's file position without the tail of open contacts
+void FixCollisionEvents::write_restart(FILE *fp)
+{
+    flushBuffer();  // contacts closed by write_restart's set-up are part of the checkpoint
+    const double mine = double(committed_);
+    std::vector<double> list(1 + comm->nprocs);
+    list[0] = comm->nprocs;
+    MPI_Gather(const_cast<double *>(&mine), 1, MPI_DOUBLE, &list[1], 1, MPI_DOUBLE, 0, world);
+    if (comm->me == 0)
+    {
+        const int size = int(list.size() * sizeof(double));
+        fwrite(&size, sizeof(int), 1, fp);
+        fwrite(&list[0], sizeof(double), list.size(), fp);
+    }
+}
+
+void FixCollisionEvents::restart(char *buf)
+{
+    const double *list = reinterpret_cast<const double *>(buf);
+    const int nprocs = int(list[0]);
+    if (nprocs != comm->nprocs)
+    {
+        std::ostringstream msg;
+        msg << "fix collision/events: the restart file was written by " << nprocs
+            << " ranks, this run has " << comm->nprocs << ": resume on " << nprocs << " ranks";
+        error->all(FLERR, msg.str().c_str());
+    }
+    resumeFile(long(list[1 + comm->me]));
 }
 
 void FixCollisionEvents::append(const Record &rec)

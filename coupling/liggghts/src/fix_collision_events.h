@@ -13,6 +13,11 @@
     scan of all open contacts before every re-neighbouring (history of
     separated pairs is dropped there) and at the end of every run. Contacts
     still open when the simulation ends are written with flags bit 0.
+    Restart files keep each rank's file position without that tail: a run
+    read from one continues its file there (the open contacts come back with
+    the contact history; the per-particle state is in restartable fix
+    property/atom). A run whose driver defines the variable runIncomplete
+    (stopped at a checkpoint) keeps its file named .part at the end.
     A contact that ends on a re-neighbouring step keeps its history one
     more step because surface model "events" raises the contact distance
     factor (setting maxSeparationSpeed).
@@ -73,6 +78,8 @@ class FixCollisionEvents : public Fix {
   void pre_force(int);
   void end_of_step();
   void post_run();
+  void write_restart(FILE *);
+  void restart(char *);
 
   // --- called by the contact models (update passes only) ---
   // surface model "events", pair instance: history slots of this contact
@@ -129,6 +136,7 @@ class FixCollisionEvents : public Fix {
   bool needGhostFlags_;
 
   void openFile();
+  void resumeFile(long offset);
   void append(const Record &rec);
   void flushBuffer();
   void writeTail();

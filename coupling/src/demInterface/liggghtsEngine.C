@@ -104,6 +104,13 @@ void liggghtsEngine::run(long nSteps)
 }
 
 
+void liggghtsEngine::writeRestart(const std::string& file)
+{
+    command("write_restart " + file);
+    firstRun_ = true;
+}
+
+
 double liggghtsEngine::timeStep() const
 {
     return lmp_->update->dt;
@@ -119,6 +126,13 @@ long liggghtsEngine::step() const
 double liggghtsEngine::time() const
 {
     return lmp_->update->get_cur_time();
+}
+
+
+void liggghtsEngine::setTime(double t)
+{
+    lmp_->update->atime = t;
+    lmp_->update->atimestep = lmp_->update->ntimestep;
 }
 
 

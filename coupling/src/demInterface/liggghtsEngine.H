@@ -70,8 +70,12 @@ public:
     void file(const std::string& inputFile);
 
     //- Advance nSteps DEM steps, without LIGGGHTS's set-up and timing output
-    //  after the first call.
+    //  after the first call (and after a restart file was written).
     void run(long nSteps);
+
+    //- Write a LIGGGHTS restart file (all ranks call it). It migrates atoms
+    //  between ranks, so the next run() sets the system up again.
+    void writeRestart(const std::string& file);
 
     //- DEM time step [s]
     double timeStep() const;
@@ -79,6 +83,11 @@ public:
     //- Current DEM step number and time [s]
     long step() const;
     double time() const;
+
+    //- Set the simulated time of the current step (a run read from a restart
+    //  file: LIGGGHTS 3.8.0 does not keep its time in the file and counts it
+    //  from the restart step)
+    void setTime(double t);
 
     //- Number of particles in the whole run
     long nGlobal() const;
