@@ -33,6 +33,19 @@ def _parser() -> argparse.ArgumentParser:
     )
     report.add_argument("--no-renders", action="store_true", help="skip the pyvista renders")
     report.add_argument(
+        "--window",
+        type=float,
+        nargs=2,
+        metavar=("T0", "T1"),
+        help="analysis window [s] of the steady metrics (default: the steady jet detected)",
+    )
+    report.add_argument(
+        "--fidelity",
+        type=Path,
+        metavar="FIDELITY_JSON",
+        help="study result for the fidelity section (default: RUN_DIR/studies/*/fidelity.json)",
+    )
+    report.add_argument(
         "--strict", action="store_true", help="exit with status 3 if the run is incomplete"
     )
     compare = commands.add_parser("compare", help="put several runs side by side")
@@ -58,6 +71,8 @@ def main(argv: list[str] | None = None) -> int:
             options = ReportOptions(
                 render_times=tuple(args.times) if args.times else None,
                 renders=not args.no_renders,
+                window=tuple(args.window) if args.window else None,
+                fidelity=args.fidelity,
             )
             result = build_report(args.run_dir, options)
             print(result.summary())

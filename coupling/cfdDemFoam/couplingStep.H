@@ -1,16 +1,16 @@
 // Exchange with the particles at the old time level, then advance them by
 // whole DEM steps to the new one.
 
-coupling.exchange(U, p);
+coupling.exchange(U);
 if (coupling.twoWay())
 {
     alphacf = fvc::interpolate(alphac);
     alphaPhi = alphacf*phi;
 }
-stepTimer.timeIncrement();
 
+profile.enter(couplingProfile::part::DEM);
 dem->run(nDemSteps);
-timeDEM += stepTimer.timeIncrement();
+profile.enter(couplingProfile::part::cfdOther);
 
 double demImpulse[3];
 dem->takeDragImpulse(demImpulse);

@@ -1,5 +1,8 @@
 // The coupling, and the air equations' view of the particles.
 
+// Where the time goes, per part of each step (couplingLog writes it)
+couplingProfile profile;
+
 cfdDemCoupling coupling
 (
     mesh,
@@ -7,12 +10,13 @@ cfdDemCoupling coupling
     *dem,
     voidFraction,
     rho.value(),
-    (rho*nu).value()
+    (rho*nu).value(),
+    profile
 );
 
 // The void fraction of the particles present at the start, so that
 // d(alpha)/dt of the first step does not see them appear from nothing.
-coupling.exchange(U, p);
+coupling.exchange(U);
 voidFraction.oldTime() == voidFraction;
 
 const bool solveAir = coupling.mode() != cfdDemCoupling::couplingMode::frozenAir;
@@ -44,6 +48,3 @@ autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>> turbulenc
 turbulence->validate();
 
 couplingLog log(mesh);
-clockTime stepTimer;
-scalar timeCFD = 0;
-scalar timeDEM = 0;

@@ -15,9 +15,12 @@ from postprocessing.sections.air_section import air_section
 from postprocessing.sections.collisions_section import collisions_section
 from postprocessing.sections.common import Row, Section, SkipSection, definition, write_csv
 from postprocessing.sections.deposit_section import deposit_section
+from postprocessing.sections.fidelity_section import fidelity_section
+from postprocessing.sections.momentum_section import momentum_section
 from postprocessing.sections.particles_section import particles_section
 from postprocessing.sections.rebound_section import rebound_section
 from postprocessing.sections.run_section import run_section
+from postprocessing.sections.shooting_section import shooting_section
 
 __all__ = [
     "SECTIONS",
@@ -35,4 +38,7 @@ SECTIONS: tuple[tuple[str, Callable[[RunData, Path], Section]], ...] = (
     ("collisions", collisions_section),
     ("rebound", rebound_section),
     ("deposit", deposit_section),
+    ("momentum", momentum_section),
+    ("fidelity", fidelity_section),
+    ("shooting", shooting_section),
 )

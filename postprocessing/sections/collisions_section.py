@@ -29,6 +29,13 @@ def collisions_section(run: RunData, out: Path) -> Section:
     metrics = collision_metrics(
         events, run.scene.wall_distance, run.options.near_wall_distance, run.time_edges
     )
+    window = run.window
+    in_window = collision_metrics(
+        window.events(events),
+        run.scene.wall_distance,
+        run.options.near_wall_distance,
+        run.time_edges,
+    )
     section = Section("collisions", "Collisions")
     section.metrics = {
         "nearWallDistance": run.options.near_wall_distance,
@@ -38,6 +45,17 @@ def collisions_section(run: RunData, out: Path) -> Section:
         "openAtEnd": metrics.open_at_end,
         "wallToParticleRatio": metrics.wall_to_particle_ratio,
         "peakForce": {kind: vars(stats) for kind, stats in metrics.peak_force.items()},
+        "coatOnlyCounts": metrics.coat_counts,
+        "coatOnlyNearWallCounts": metrics.coat_near_wall_counts,
+        "window": {
+            **window.to_dict(),
+            "counts": in_window.counts,
+            "nearWallCounts": in_window.near_wall_counts,
+            "nearWallRates": {
+                kind: n / window.duration for kind, n in in_window.near_wall_counts.items()
+            },
+            "wallToParticleRatio": in_window.wall_to_particle_ratio,
+        },
     }
     for kind in CONTACT_KINDS:
         section.rows.append(
@@ -53,6 +71,21 @@ def collisions_section(run: RunData, out: Path) -> Section:
                 f"{fmt(stats.median, 'N')} / {fmt(stats.p95, 'N')} / {fmt(stats.max, 'N')}",
             )
         )
+    if metrics.coat_counts is None:
+        section.notes.append(
+            "The event stream has no coat-only encounters (kinds 11-13): written by a DEM "
+            "before they were recorded; encounters in which only a bond or the paste acted "
+            "are not counted."
+        )
+    else:
+        for kind in metrics.coat_counts:
+            section.rows.append(
+                Row(
+                    f"{kind} encounters, bond or paste acting without body contact (whole run"
+                    f" / within {run.options.near_wall_distance:g} m of wall)",
+                    f"{metrics.coat_counts[kind]} / {metrics.coat_near_wall_counts[kind]}",
+                )
+            )
     section.rows.append(
         Row(
             f"wall-to-particle collision ratio near the wall, 0-{run.end_time:g} s",
@@ -60,7 +93,23 @@ def collisions_section(run: RunData, out: Path) -> Section:
             paper_text("collisions.wallToParticleRatio"),
         )
     )
-    section.definitions = [("collisions", definition(collision_metrics))]
+    near = in_window.near_wall_counts
+    section.rows.append(
+        Row(
+            f"within {run.options.near_wall_distance:g} m of the wall in the analysis window "
+            f"({window.describe()}): particle-particle / sprayed-wall events, ratio",
+            f"{near['particleParticle']} / {near['particleSprayedWall']}, "
+            f"{fmt(in_window.wall_to_particle_ratio)}",
+        )
+    )
+    section.definitions = [
+        ("collisions", definition(collision_metrics)),
+        (
+            "in the analysis window",
+            "The same counts over the events whose onset time lies in the analysis window "
+            "[T0, T1]; nearWallRates = near-wall count / (T1 - T0) [1/s].",
+        ),
+    ]
     write_csv(
         out / "collisions_vs_time.csv",
         [

@@ -19,11 +19,19 @@ Bond oscillation
     of a bonded pair of equal spheres are: normal 2 k_n / m, shear with the rolling it
     drives 7 k_t / m, bending S_n J / I, twisting 2 S_t J / I (omega^2 each); sqrt(m/k_n)
     is the bond spring's time scale.
+Paste film (only with ``contacts/cohesionModel paste``)
+    ``dt <= timestepGuard/filmFraction * m*/c``, m*/c the relaxation time of the paste's
+    film dashpot (:mod:`casesetup.paste`), for the smallest particle on the sprayed wall
+    (if ``paste/toWall``) and for two smallest particles. The explicit update of a
+    dashpot multiplies the velocity by 1 - dt/tau per step instead of exp(-dt/tau):
+    (dt/tau)^2/2 = 0.5 % per step at 0.1, stable up to 2 (the film's momentum budget is
+    exact at any step).
 
 The highest expected impact speed is ``timestepGuard/maxImpactSpeed``; ``auto`` takes
-the nozzle exit air speed ``air/inletVelocity * (geometry/mixingDiameter /
-geometry/outletDiameter)^2``, an upper bound because drag cannot make a particle faster
-than the air that carries it.
+the justified bound of :mod:`casesetup.impact_speed` (the drag-limited speed of the
+smallest particle in air at the peak nozzle exit speed over the whole path, from its
+insertion speed, plus a fall over the domain height). Particle-steel contacts use that
+speed, particle-particle contacts twice it (two particles meeting head on).
 """
 
 from __future__ import annotations
@@ -33,7 +41,9 @@ from dataclasses import dataclass
 
 from casesetup import contact_theory as ct
 from casesetup.errors import ParameterError
+from casesetup.impact_speed import impact_speed_bound
 from casesetup.parameters import CaseParameters
+from casesetup.paste import paste_law
 
 
 class TimestepError(ParameterError):
@@ -58,6 +68,8 @@ class StepLimit:
         Its value (the fraction itself, or steps per contact with fraction = 1 / steps).
     detail : str
         The contact or particle the limit was computed for.
+    impact_speed : float or None
+        The impact speed of a contact limit [m/s].
     """
 
     criterion: str
@@ -66,6 +78,7 @@ class StepLimit:
     parameter: str
     parameter_value: float
     detail: str
+    impact_speed: float | None = None
 
     @property
     def max_step(self) -> float:
@@ -80,6 +93,7 @@ class TimestepCheck:
     time_step: float
     limits: tuple[StepLimit, ...]
     max_impact_speed: float
+    impact_speed_source: str
 
     @property
     def binding(self) -> StepLimit:
@@ -105,7 +119,8 @@ class TimestepCheck:
     def report(self) -> str:
         """One line per limit, then the verdict."""
         lines = [
-            f"DEM time-step guard, highest expected impact speed {self.max_impact_speed:g} m/s"
+            f"DEM time-step guard, highest expected impact speed {self.max_impact_speed:.4g} m/s"
+            f" ({self.impact_speed_source})"
         ]
         for limit in self.limits:
             lines.append(
@@ -131,15 +146,14 @@ class TimestepCheck:
         )
 
 
-def max_impact_speed(params: CaseParameters) -> float:
-    """The highest expected impact speed [m/s] (``timestepGuard/maxImpactSpeed``)."""
+def max_impact_speed(params: CaseParameters) -> tuple[float, str]:
+    """The highest expected impact speed [m/s] (``timestepGuard/maxImpactSpeed``), and where
+    it comes from."""
     name = "timestepGuard/maxImpactSpeed"
     if params.get(name) != "auto":
-        return params.scalar(name, gt=0)
-    inlet = params.scalar("air/inletVelocity", gt=0)
-    d1 = params.scalar("geometry/mixingDiameter", gt=0)
-    d3 = params.scalar("geometry/outletDiameter", gt=0)
-    return inlet * (d1 / d3) ** 2
+        return params.scalar(name, gt=0), f"{name}"
+    bound = impact_speed_bound(params)
+    return bound.speed, f"{name} auto: {bound.describe()}"
 
 
 def _bond_limit(params: CaseParameters, diameter: float, mass: float, steps: float) -> StepLimit:
@@ -170,12 +184,32 @@ def _bond_limit(params: CaseParameters, diameter: float, mass: float, steps: flo
     )
 
 
+def _film_limit(params: CaseParameters, diameter: float) -> StepLimit:
+    fraction = params.scalar("timestepGuard/filmFraction", gt=0, le=1)
+    law = paste_law(params)
+    # two free particles of the smallest size: m* = m/2 with the pair's R* and two coats
+    mass, damping, _ = law.contact("deposit", diameter)
+    times = {"pair": 0.5 * mass / damping}
+    if params.get("paste/toWall"):
+        mass, damping, _ = law.contact("wall", diameter)
+        times["on the sprayed wall"] = mass / damping
+    where = min(times, key=times.__getitem__)
+    return StepLimit(
+        "paste film dashpot",
+        times[where],
+        fraction,
+        "timestepGuard/filmFraction",
+        fraction,
+        f"{diameter * 1e3:g} mm {where}, m*/c",
+    )
+
+
 def timestep_limits(params: CaseParameters, time_step: float | None = None) -> TimestepCheck:
     """All limits of the case's DEM step (``time_step`` overrides ``dem/timeStep``)."""
     dt = params.scalar("dem/timeStep", gt=0) if time_step is None else time_step
     rayleigh_fraction = params.scalar("timestepGuard/rayleighFraction", gt=0, le=1)
     steps = params.scalar("timestepGuard/stepsPerContact", ge=1)
-    speed = max_impact_speed(params)
+    speed, source = max_impact_speed(params)
 
     diameters = params.get("particles/diameters")
     d_min = min(float(d) for d in diameters)
@@ -200,25 +234,38 @@ def timestep_limits(params: CaseParameters, time_step: float | None = None) -> T
             f"{size} particle",
         )
     ]
+    # Two particles meet at up to twice the speed of one; a particle meets steel at it.
     pairs = (
-        ("particle-particle", ct.effective(m_min, m_min), ct.effective(r_min, r_min), e_p, nu_p),
-        ("particle-steel", m_min, r_min, e_s, nu_s),
+        (
+            "particle-particle",
+            ct.effective(m_min, m_min),
+            ct.effective(r_min, r_min),
+            e_p,
+            nu_p,
+            2 * speed,
+        ),
+        ("particle-steel", m_min, r_min, e_s, nu_s, speed),
     )
-    for name, m_eff, r_eff, e_other, nu_other in pairs:
+    for name, m_eff, r_eff, e_other, nu_other, v in pairs:
         e_eff = ct.effective_modulus(e_p, nu_p, e_other, nu_other)
         limits.append(
             StepLimit(
                 f"Hertz contact {name}",
-                ct.hertz_contact_time(m_eff, r_eff, e_eff, speed),
+                ct.hertz_contact_time(m_eff, r_eff, e_eff, v),
                 1.0 / steps,
                 "timestepGuard/stepsPerContact",
                 steps,
-                f"{size} at {speed:.4g} m/s",
+                f"{size} at {v:.4g} m/s",
+                v,
             )
         )
     if params.has("bonds"):
         limits.append(_bond_limit(params, d_min, m_min, steps))
-    return TimestepCheck(time_step=dt, limits=tuple(limits), max_impact_speed=speed)
+    if params.has("contacts/cohesionModel") and params.get("contacts/cohesionModel") == "paste":
+        limits.append(_film_limit(params, d_min))
+    return TimestepCheck(
+        time_step=dt, limits=tuple(limits), max_impact_speed=speed, impact_speed_source=source
+    )
 
 
 def check_timestep(params: CaseParameters, time_step: float | None = None) -> TimestepCheck:

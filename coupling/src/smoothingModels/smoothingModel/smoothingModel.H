@@ -73,9 +73,11 @@ public:
     //- Spreading length [m] (0 for none)
     virtual scalar length() const = 0;
 
-    //- Spread a per-unit-volume cell field in place, conserving its integral
-    virtual void smooth(volScalarField& field) const = 0;
-    virtual void smooth(volVectorField& field) const = 0;
+    //- Spread a per-unit-volume cell field in place, conserving its
+    //  integral; returns the linear-solver iterations it took
+    //  (models may keep state between calls, e.g. initial guesses)
+    virtual label smooth(volScalarField& field) = 0;
+    virtual label smooth(volVectorField& field) = 0;
 };
 
 } // End namespace Foam
