@@ -85,10 +85,11 @@ def tiny_case(parent: Path) -> Path:
     return case
 
 
-def allrun(case: Path) -> subprocess.Popen:
+def allrun(case: Path, *command: str) -> subprocess.Popen:
+    """``./Allrun`` (or ``command``) in its own process group, output to allrun.out."""
     env = {k: v for k, v in os.environ.items() if k != "NP"}
     return subprocess.Popen(
-        ["./Allrun"],
+        list(command) or ["./Allrun"],
         cwd=case,
         stdout=(case / "allrun.out").open("a"),
         stderr=subprocess.STDOUT,
@@ -110,15 +111,19 @@ def complete_checkpoint(case: Path, name: str) -> bool:
     return state.is_file() and "complete" in state.read_text()
 
 
-def interrupt(case: Path, sig: int, when) -> int:
-    """Start the Allrun, send ``sig`` to its process group once ``when()``; its status."""
-    proc = allrun(case)
+def interrupt(case: Path, sig: int, when, *command: str, group: bool = True) -> int:
+    """Start the Allrun (or ``command``), send ``sig`` once ``when()`` to its process
+    group (or to its first process only); return its status."""
+    proc = allrun(case, *command)
     deadline = time.monotonic() + 1200
     while not when():
         assert proc.poll() is None, f"the run ended before the signal: {proc.returncode}"
         assert time.monotonic() < deadline, "the run did not get there"
         time.sleep(0.2)
-    os.killpg(proc.pid, sig)
+    if group:
+        os.killpg(proc.pid, sig)
+    else:
+        os.kill(proc.pid, sig)
     return proc.wait(timeout=600)
 
 
@@ -220,12 +225,10 @@ def test_same_write_times_and_fields(runs) -> None:
         assert np.abs(a - b).max() <= ROUND_OFF * scale, field
 
 
-def test_stop_between_write_times_continues_the_free_fall(tmp_path) -> None:
-    from test_solver_skeleton import free_fall
-
-    case = copy_case(CASES / "freeFall", tmp_path)
-    # 3000 coupling steps of 1 ms, long enough to be stopped between two write times;
-    # a weak gravity and no initial velocity keep the spheres inside the box
+def slow_free_fall(parent: Path) -> Path:
+    """cases/freeFall for 3000 coupling steps of 1 ms, long enough to be stopped between
+    two write times; a weak gravity and no initial velocity keep the spheres in the box."""
+    case = copy_case(CASES / "freeFall", parent)
     still = [0.0, 0.0, 0.0]
     set_parameters(
         case,
@@ -237,14 +240,14 @@ def test_stop_between_write_times_continues_the_free_fall(tmp_path) -> None:
             "dem/particle2/velocity": still,
         },
     )
-    status = interrupt(case, signal.SIGTERM, lambda: simulated_time(case) >= 1.2)
-    assert status == 75, (case / "allrun.out").read_text()[-2000:]
-    t_stop = next(e for e in ledger(case) if e["event"] == "end")["reached"]
-    assert 1.0 < t_stop < 2.0, "stopped at once, between the write times 1 and 2"
-    proc = allrun(case)
-    assert proc.wait(timeout=600) == 0, (case / "allrun.out").read_text()[-2000:]
+    return case
 
-    times = sorted(float(p.name) for p in case.iterdir() if re.fullmatch(r"[0-9.e-]+", p.name))
+
+def assert_free_fall_resumed(case: Path, t_stop: float, times_in: Path | None = None) -> None:
+    from test_solver_skeleton import free_fall
+
+    where = times_in or case
+    times = sorted(float(p.name) for p in where.iterdir() if re.fullmatch(r"[0-9.e-]+", p.name))
     assert times == [0.0, 1.0, t_stop, 2.0, 3.0], "later writes on the first run's grid"
     files = sorted(
         (case / "postProcessing/particleTracks").glob("*/tracks.dat"),
@@ -255,3 +258,34 @@ def test_stop_between_write_times_continues_the_free_fall(tmp_path) -> None:
     # 3000 coupling steps of 100 DEM steps: round-off of ~1e-17 m per DEM step
     assert np.abs(tracks[:, 2:5] - x_exact).max() < 1e-11
     assert tracks[:, 0].max() == pytest.approx(3.0)
+
+
+@pytest.mark.parametrize("ranks", ["1", "2"])
+def test_stop_between_write_times_continues_the_free_fall(tmp_path, ranks) -> None:
+    case = slow_free_fall(tmp_path)
+    command = ("./Allrun", "-np", ranks)
+    status = interrupt(case, signal.SIGTERM, lambda: simulated_time(case) >= 1.2, *command)
+    assert status == 75, (case / "allrun.out").read_text()[-2000:]
+    t_stop = next(e for e in ledger(case) if e["event"] == "end")["reached"]
+    assert 1.0 < t_stop < 2.0, "stopped at once, between the write times 1 and 2"
+    proc = allrun(case, *command)
+    assert proc.wait(timeout=600) == 0, (case / "allrun.out").read_text()[-2000:]
+    # a parallel run's time directories are the decomposed ones
+    assert_free_fall_resumed(case, t_stop, case / "processor0" if ranks == "2" else None)
+
+
+def test_batch_job_stops_on_its_warning_and_resumes(tmp_path) -> None:
+    """scripts/slurm/coupled.sbatch outside SLURM: SIGUSR1 to the batch shell (what
+    `sbatch --signal=B:USR1@300` sends) reaches the solver, which stops at a checkpoint;
+    the job ends with status 75 (a SLURM job would requeue itself); the same job again
+    resumes and finishes."""
+    from conftest import ROOT
+
+    case = slow_free_fall(tmp_path)
+    job = ("bash", str(ROOT / "scripts" / "slurm" / "coupled.sbatch"), str(case))
+    status = interrupt(case, signal.SIGUSR1, lambda: simulated_time(case) >= 1.2, *job, group=False)
+    assert status == 75, (case / "allrun.out").read_text()[-2000:]
+    t_stop = next(e for e in ledger(case) if e["event"] == "end")["reached"]
+    proc = allrun(case, *job)
+    assert proc.wait(timeout=600) == 0, (case / "allrun.out").read_text()[-2000:]
+    assert_free_fall_resumed(case, t_stop)
