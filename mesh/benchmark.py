@@ -25,8 +25,9 @@ BEGIN, END = "<!-- benchmark:begin -->", "<!-- benchmark:end -->"
 HEADER = (
     "| scene | level | cells | cell shapes | gmsh [s] | gmshToFoam + checkMesh [s] | "
     "total [s] | checkMesh | max non-ortho [deg] | max skewness | min cell volume [m3] | "
-    "min h_Co, x > 0 [mm] (x, r [m]) | min h_x, x > 0 [mm] (x, r [m]) |\n"
-    "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    "min h_Co, x > 0 [mm] (x, r [m]) | min h_x, x > 0 [mm] (x, r [m]) | "
+    "modelled-jet Courant length L [mm] (x, r [m]), / nozzle's |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 )
 
 
@@ -34,14 +35,18 @@ def row(result: MeshResult) -> str:
     """One Markdown table row for a mesh run."""
     q = result.check.quality
     shapes = ", ".join(f"{n} {t}" for t, n in result.check.cell_types.items())
-    courant = ["-", "-"]
-    if result.courant is not None:
+    courant = ["-", "-", "-"]
+    if result.courant is not None and result.hot_spots is not None:
         courant = [f"{1e3 * m.length:.3g} ({m.x:.3f}, {m.r:.3f})" for m in result.courant]
+        (cell, *_), reference = result.hot_spots
+        courant.append(
+            f"{1e3 * cell.length:.3g} ({cell.x:.3f}, {cell.r:.3f}), {cell.length / reference:.2f}"
+        )
     return (
         f"| {result.spec.scene} | {result.spec.level} | {result.cells} | {shapes} | "
         f"{result.gmsh_seconds:.1f} | {result.foam_seconds:.1f} | {result.total_seconds:.1f} | "
         f"{result.check.verdict} | {q['maxNonOrthogonality']:.1f} | {q['maxSkewness']:.2f} | "
-        f"{q['minVolume']:.3g} | {courant[0]} | {courant[1]} |"
+        f"{q['minVolume']:.3g} | {courant[0]} | {courant[1]} | {courant[2]} |"
     )
 
 

@@ -17,7 +17,14 @@ from pathlib import Path
 from casesetup import load_parameters
 
 from mesh import foam
-from mesh.courant import REGULAR_TETRAHEDRON, CourantMinimum, courant_lengths, jet_minima
+from mesh.courant import (
+    REGULAR_TETRAHEDRON,
+    CourantCell,
+    CourantMinimum,
+    courant_hot_spots,
+    courant_lengths,
+    jet_minima,
+)
 from mesh.errors import MeshError
 from mesh.generate import GmshOutput, run_gmsh
 from mesh.spec import MeshSpec, read_spec
@@ -50,6 +57,10 @@ class MeshResult:
     courant : tuple of mesh.courant.CourantMinimum
         Smallest isotropic and axial Courant lengths downstream of the exit (x > 0);
         None in the nozzle scene, which ends at the exit.
+    hot_spots : tuple
+        (cells, reference): the cells of the modelled jet's largest Courant number
+        (``mesh.courant.courant_hot_spots``) and the smallest Courant length of the
+        nozzle's acceleration section; None in the nozzle scene.
     log : str
         The text of ``log.mesh``.
     """
@@ -63,6 +74,7 @@ class MeshResult:
     check: foam.CheckMeshReport
     stl_files: tuple[Path, ...]
     courant: tuple[CourantMinimum, CourantMinimum] | None
+    hot_spots: tuple[list[CourantCell], float] | None
     log: str
 
 
@@ -114,6 +126,29 @@ def _courant_line(spec: MeshSpec, courant: tuple[CourantMinimum, CourantMinimum]
     )
 
 
+_SHAPES = {4: "tetrahedron", 5: "prism"}
+
+
+def _hot_spot_lines(hot_spots: tuple[list[CourantCell], float] | None) -> list[str]:
+    """Which cells set the time step, for the modelled jet (mesh.courant)."""
+    if hot_spots is None:
+        return []
+    cells, reference = hot_spots
+    lines = [
+        "Courant number of a modelled jet (U_0 at the exit, k-epsilon round-jet decay; "
+        "Co = U_0 dt / L): the nozzle's acceleration section has L = "
+        f"{1e3 * reference:.3g} mm; the cells of smallest L:"
+    ]
+    for c in cells:
+        shape = _SHAPES.get(c.faces, f"polyhedron ({c.faces} faces, a stitched prism)")
+        lines.append(
+            f"  L {1e3 * c.length:.3g} mm ({c.length / reference:.2f} of the nozzle's) "
+            f"at x {c.x:.4f} m, r {c.r:.4f} m: {shape}, h_x {1e3 * c.axial_length:.3g} mm, "
+            f"|U| / U_0 {c.speed:.2f}"
+        )
+    return lines
+
+
 def _summary(
     spec: MeshSpec,
     case: Path,
@@ -123,6 +158,7 @@ def _summary(
     foam_seconds: float,
     total: float,
     courant: tuple[CourantMinimum, CourantMinimum] | None,
+    hot_spots: tuple[list[CourantCell], float] | None,
 ) -> str:
     q = report.quality
     lines = [
@@ -144,6 +180,7 @@ def _summary(
         + ", ".join(f"zone {z} {v:.6g} m3" for z, v in report.zone_volumes.items()),
         _nozzle_volume_line(spec, report),
         _courant_line(spec, courant),
+        *_hot_spot_lines(hot_spots),
     ]
     for name, facets in out.stl.items():
         lines.append(
@@ -221,11 +258,13 @@ def build_mesh(
             raise MeshError(f"checkMesh: {report.verdict}\n{report.text}")
         for name, facets in out.stl.items():
             write_stl(work / "constant" / "geometry" / f"{name}.stl", facets)
-        courant = None
+        courant = hot_spots = None
         if spec.scene != "nozzle":
-            courant = jet_minima(courant_lengths(work / "constant" / "polyMesh"))
+            lengths = courant_lengths(work / "constant" / "polyMesh")
+            courant = jet_minima(lengths)
+            hot_spots = courant_hot_spots(lengths, spec.nozzle)
         total = time.perf_counter() - start
-        log = _summary(spec, case, out, report, types, foam_seconds, total, courant)
+        log = _summary(spec, case, out, report, types, foam_seconds, total, courant, hot_spots)
         log += "\n---------------- checkMesh ----------------\n" + report.text
         (work / LOG_NAME).write_text(log)
         _install(work, case, list(out.stl))
@@ -242,5 +281,6 @@ def build_mesh(
         check=report,
         stl_files=tuple(geometry / f"{name}.stl" for name in out.stl),
         courant=courant,
+        hot_spots=hot_spots,
         log=log,
     )

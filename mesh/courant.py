@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from mesh.geometry import NozzleGeometry
 from mesh.polymesh import read_boundary, read_faces, read_labels, read_points
 
 
@@ -43,12 +44,25 @@ class CourantLengths:
         h_Co = 2 V / sum_f |S_f| [m].
     axial : ndarray
         h_x = 2 V / sum_f |S_f . e_x| [m].
+    faces : ndarray
+        Number of faces of each cell (4 a tetrahedron, 5 a prism, more a polyhedron).
+    face_areas : ndarray
+        Area vectors S_f (n_faces, 3) [m2].
+    face_centres : ndarray
+        Face centres (n_faces, 3) [m].
+    owner, neighbour : ndarray
+        The polyMesh's face-to-cell addressing.
     """
 
     volumes: np.ndarray
     centres: np.ndarray
     isotropic: np.ndarray
     axial: np.ndarray
+    faces: np.ndarray
+    face_areas: np.ndarray
+    face_centres: np.ndarray
+    owner: np.ndarray
+    neighbour: np.ndarray
 
 
 def _wedge_faces(boundary: Path, n_faces: int) -> np.ndarray:
@@ -142,7 +156,15 @@ def courant_lengths(poly_mesh: str | Path) -> CourantLengths:
     total = np.bincount(cell_of, magnitude[face_of], n_cells)
     axial = np.bincount(cell_of, np.abs(areas[face_of, 0]), n_cells)
     return CourantLengths(
-        volumes=volumes, centres=centres, isotropic=2 * volumes / total, axial=2 * volumes / axial
+        volumes=volumes,
+        centres=centres,
+        isotropic=2 * volumes / total,
+        axial=2 * volumes / axial,
+        faces=count,
+        face_areas=areas,
+        face_centres=face_centres,
+        owner=owner,
+        neighbour=neighbour,
     )
 
 
@@ -189,3 +211,113 @@ def jet_minima(lengths: CourantLengths) -> tuple[CourantMinimum, CourantMinimum]
     """
     jet = lengths.centres[:, 0] > 0
     return minimum(lengths, lengths.isotropic, jet), minimum(lengths, lengths.axial, jet)
+
+
+# --- which cells set the time step: a model of the jet ----------------------------------
+
+# Closed-form round jet used only to rank cells (not a result): potential core of
+# B D, centreline U_0 B D / x beyond it, half-velocity radius D3/2 + S x, and a radial
+# profile exp(-ln 2 (r / r_1/2)^m) that is nearly a top hat at the exit (m = 12) and
+# Gaussian far downstream (m -> 2). B and S are standard k-epsilon's (docs/air_verification.md).
+MODEL_DECAY_CONSTANT = 5.0
+MODEL_SPREADING_RATE = 0.11
+
+
+def model_velocity(points: np.ndarray, nozzle: NozzleGeometry) -> np.ndarray:
+    """Modelled air velocity (n, 3) at ``points`` (n, 3), in units of the exit velocity U_0.
+
+    Inside the nozzle, plug flow of speed (R3 / R(x))^2 along the wall's direction
+    (radial part r R'(x) / R(x) of the axial one, as in a converging cone); behind the
+    exit outside it, still air; downstream of the exit, the axial round jet above.
+    """
+    x = points[:, 0]
+    r = np.hypot(points[:, 1], points[:, 2])
+    r3 = nozzle.outlet_diameter / 2
+    d3 = nozzle.outlet_diameter
+    inside = (x < 0) & (x >= nozzle.inlet_x) & (r < nozzle.inner_radius(np.minimum(x, 0)))
+    u = np.zeros((len(x), 3))
+    xi = np.clip(x[inside], nozzle.inlet_x, 0)
+    r_in = nozzle.inner_radius(xi)
+    step = 1e-6
+    dr_dx = (nozzle.inner_radius(np.minimum(xi + step, 0)) - nozzle.inner_radius(xi - step)) / (
+        np.minimum(xi + step, 0) - (xi - step)
+    )
+    axial = (r3 / r_in) ** 2
+    radial = axial * dr_dx / r_in  # times r: u_r = u_x r R' / R
+    u[inside, 0] = axial
+    u[inside, 1] = radial * points[inside, 1]
+    u[inside, 2] = radial * points[inside, 2]
+    jet = x >= 0
+    xj = x[jet]
+    centre = np.minimum(1.0, MODEL_DECAY_CONSTANT * d3 / np.maximum(xj, 1e-12))
+    half = r3 + MODEL_SPREADING_RATE * xj
+    power = 2 + 10 * np.exp(-xj / (MODEL_DECAY_CONSTANT * d3))
+    u[jet, 0] = centre * np.exp(-np.log(2) * (r[jet] / half) ** power)
+    return u
+
+
+@dataclass(frozen=True)
+class CourantCell:
+    """A cell whose modelled Courant number is among the largest.
+
+    Attributes
+    ----------
+    length : float
+        Its effective Courant length L = U_0 dt / Co for the modelled jet [m]:
+        the time step at Courant number 1 is L / U_0.
+    x, r : float
+        Its centre [m].
+    faces : int
+        Its number of faces (4 tetrahedron, 5 prism, more: a stitched prism).
+    axial_length : float
+        Its h_x [m].
+    speed : float
+        Modelled |U| / U_0 at its centre.
+    """
+
+    length: float
+    x: float
+    r: float
+    faces: int
+    axial_length: float
+    speed: float
+
+
+def courant_hot_spots(
+    lengths: CourantLengths, nozzle: NozzleGeometry, count: int = 3
+) -> tuple[list[CourantCell], float]:
+    """The cells that set the time step of the modelled jet, and the nozzle's reference.
+
+    Co = 0.5 dt sum_f |U_f . S_f| / V with U the modelled air (face centres),
+    i.e. Co = U_0 dt / L per cell. Returns the ``count`` cells of smallest L and the
+    smallest L of the nozzle's acceleration section (x < 0), where the air is as fast
+    as at the exit in cells whose length along the flow is the nozzle cell size: a
+    hot spot is a cell with L well below it, set by its shape rather than the flow.
+    """
+    flux = np.abs(
+        np.einsum("ij,ij->i", model_velocity(lengths.face_centres, nozzle), lengths.face_areas)
+    )
+    n_cells = len(lengths.volumes)
+    n_internal = len(lengths.neighbour)
+    total = np.bincount(lengths.owner, flux, n_cells) + np.bincount(
+        lengths.neighbour, flux[:n_internal], n_cells
+    )
+    rate = total / (2 * lengths.volumes)  # Co / (U_0 dt) [1/m]
+    order = np.argsort(-rate)[:count]
+    centres = lengths.centres
+    speed = np.linalg.norm(model_velocity(centres, nozzle), axis=1)
+    cells = [
+        CourantCell(
+            length=float(1 / rate[i]),
+            x=float(centres[i, 0]),
+            r=float(np.hypot(centres[i, 1], centres[i, 2])),
+            faces=int(lengths.faces[i]),
+            axial_length=float(lengths.axial[i]),
+            speed=float(speed[i]),
+        )
+        for i in order
+    ]
+    x = centres[:, 0]
+    section = (x < 0) & (x > -nozzle.acceleration_length) & (rate > 0)
+    reference = float(1 / rate[section].max()) if section.any() else float("nan")
+    return cells, reference

@@ -6,9 +6,10 @@ are split into structured triangles and the blocks swept along the axis, so the 
 are prisms and the exit plane is triangles, which the jet core's prisms (full scene)
 continue face to face (gmsh 4.15's automatic pyramids on a quad interface left folded
 tetrahedra behind).
-The number of cells around the circumference is chosen independently of the axial cell
-size: N chords lose 1 - sin(2 pi/N)/(2 pi/N) of the circle's area (0.64 % at N = 32),
-and the coarse levels must still hold the nozzle's volume.
+The number of cells around the circumference N is a parameter of its own, scaled with
+the level like every size: N chords lose 1 - sin(2 pi/N)/(2 pi/N) of the circle's area
+(2.5 % at N = 16, 0.64 % at 32, 0.16 % at 64), the same fraction at the inlet and the
+exit, so the exit velocity keeps the area ratio (D1/D3)^2.
 """
 
 from __future__ import annotations
@@ -161,15 +162,7 @@ def set_counts(stations: list[Station], around: int, radial: int) -> None:
             mesh.setTransfiniteCurve(c, radial + 1)
 
 
-def radial_cells(nozzle: NozzleGeometry, radial_size: float) -> int:
-    """Cells across a ring block (from the square to the wall), at least 2."""
-    ring = (1 - CORNER_RADIUS_RATIO) * nozzle.mixing_diameter / 2
-    return max(2, round(ring / radial_size))
-
-
-def build_ogrid(
-    nozzle: NozzleGeometry, around: int, axial_size: float, radial_size: float
-) -> OGrid:
+def build_ogrid(nozzle: NozzleGeometry, around: int, axial_size: float, radial: int) -> OGrid:
     """Add the O-grid of the nozzle's inside to the current gmsh model (geo kernel).
 
     Parameters
@@ -180,11 +173,11 @@ def build_ogrid(
         Cells around the circumference (a multiple of 4).
     axial_size : float
         Cell length along the axis [m].
-    radial_size : float
-        Target cell size across the ring blocks [m].
+    radial : int
+        Cells across a ring block.
     """
     stations = [station(x, r) for x, r in nozzle.profile()]
-    set_counts(stations, around, radial_cells(nozzle, radial_size))
+    set_counts(stations, around, radial)
     volumes: list[int] = []
     walls: list[int] = []
     swept: list[int] = []

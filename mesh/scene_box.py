@@ -3,10 +3,11 @@
 The nozzle's inside is the structured O-grid (prisms, ``mesh.ogrid``). In the full scene
 the jet domain is the box x in [-behind_exit, wall_distance], |y|, |z| <= half_width
 minus the nozzle body. Downstream of the exit the O-grid goes on as the jet core
-(prisms, ``mesh.jetcore``); the rest is meshed with tetrahedra sized by the distance to
-the nozzle's outside and to the jet core: the nozzle cell size there, growing linearly
-to the jet cell size over the transition length. The nozzle's outer circles carry as
-many cells as its inner ones, so the wall looks the same (same faceting) from both sides.
+(prisms, ``mesh.jetcore``) to the sprayed wall; the rest is meshed with tetrahedra
+sized by the distance to the nozzle's outside and to the jet core: the size of the
+faces they start on, growing linearly with the distance (``growth_rate``) to the
+far-field size. The nozzle's outer circles carry as many cells as its inner ones, so
+the wall looks the same (same faceting) from both sides.
 """
 
 from __future__ import annotations
@@ -17,9 +18,9 @@ import math
 import gmsh
 
 from mesh.geometry import STATION_TOLERANCE
-from mesh.jetcore import JetCore, Ring, build_jet_core
+from mesh.jetcore import JetCore, Ring, build_jet_core, mantle_cell_size
 from mesh.model import SceneModel
-from mesh.ogrid import OGrid, build_ogrid, circle_arcs, radial_cells, ring_points
+from mesh.ogrid import OGrid, build_ogrid, circle_arcs, ring_points
 from mesh.spec import MeshSpec
 
 # Samples per parametric direction of each surface for the distance field: the
@@ -33,26 +34,34 @@ def _around(spec: MeshSpec) -> int:
     return around
 
 
-def _across(spec: MeshSpec) -> float:
-    """Target cell size across the O-grid's ring blocks: about the circumferential spacing."""
-    return min(spec.sizes.nozzle, math.pi * spec.nozzle.mixing_diameter / _around(spec))
+def _ring_cells(spec: MeshSpec) -> int:
+    """Cells across the O-grid's ring blocks: N / 16, so every level scales them alike.
+
+    The ring spans 0.3 of the radius, so its cells are 0.3 R / (N / 16) = 4.8 R / N
+    across and 2 pi R / N around.
+    """
+    return max(1, round(_around(spec) / 16))
+
+
+def _lip_cells(spec: MeshSpec) -> int:
+    """Cells across the jet core's lip ring (the wall thickness t): N / 32."""
+    return max(1, round(_around(spec) / 32))
 
 
 def _ogrid(spec: MeshSpec) -> OGrid:
-    return build_ogrid(spec.nozzle, _around(spec), spec.sizes.nozzle, _across(spec))
+    return build_ogrid(spec.nozzle, _around(spec), spec.sizes.nozzle, _ring_cells(spec))
 
 
 def _jet_core(spec: MeshSpec, og: OGrid, lip: Ring) -> JetCore:
-    core = spec.jet_core
-    assert core is not None
-    across = _across(spec)
+    core, box = spec.jet_core, spec.box
+    assert core is not None and box is not None
     return build_jet_core(
         og,
         lip,
         _around(spec),
-        radial_cells(spec.nozzle, across),
-        max(1, round(spec.nozzle.wall_thickness / across)),
-        core.length,
+        _ring_cells(spec),
+        _lip_cells(spec),
+        box.wall_distance,
         core.slope,
         spec.sizes.nozzle,
     )
@@ -76,8 +85,10 @@ def build_nozzle(spec: MeshSpec) -> SceneModel:
     )
 
 
-def _box_faces(x0: float, x1: float, half: float, back_hole: list[int]) -> tuple[int, int, list]:
-    """Faces of the box: back (with the nozzle's hole), front, and the four sides."""
+def _box_faces(
+    x0: float, x1: float, half: float, back_hole: list[int], front_hole: list[int]
+) -> tuple[int, int, list]:
+    """Faces of the box: back (with the nozzle's hole), front (with the jet core's), sides."""
     geo = gmsh.model.geo
     corners = [(-half, -half), (half, -half), (half, half), (-half, half)]
     back = [geo.addPoint(x0, y, z) for y, z in corners]
@@ -86,7 +97,7 @@ def _box_faces(x0: float, x1: float, half: float, back_hole: list[int]) -> tuple
     front_edges = [geo.addLine(front[j], front[(j + 1) % 4]) for j in range(4)]
     along = [geo.addLine(back[j], front[j]) for j in range(4)]
     back_face = geo.addPlaneSurface([geo.addCurveLoop(back_edges), geo.addCurveLoop(back_hole)])
-    front_face = geo.addPlaneSurface([geo.addCurveLoop(front_edges)])
+    front_face = geo.addPlaneSurface([geo.addCurveLoop(front_edges), geo.addCurveLoop(front_hole)])
     sides = [
         geo.addPlaneSurface(
             [geo.addCurveLoop([back_edges[j], along[(j + 1) % 4], -front_edges[j], -along[j]])]
@@ -131,17 +142,18 @@ def _nozzle_body(spec: MeshSpec, og: OGrid, x_back: float) -> tuple[list[int], l
 
 
 def _size_field(spec: MeshSpec, outer_walls: list[int]) -> None:
-    """Tetrahedron sizes: grown from the nozzle's outside and from the jet core's.
+    """Tetrahedron sizes: grown from the nozzle's outside and from the jet core's mantle.
 
     Near the nozzle body, h = nozzle size + rate d (d the distance to its outer wall).
-    Near the jet core, h = its own cell size there (nozzle size x the core's widening
-    1 + slope x / R3, which its prisms have too) + rate d (d the distance outside its
-    cone, or beyond its end): the tetrahedra start at the size of the core faces they
-    sit on. rate = (jet size - nozzle size) / transitionLength; at most the jet size.
+    Near the jet core, h = the size of its mantle's faces there (the mean of the prisms'
+    length and their width around the lip ring, 2 pi (R3 + t)(1 + slope x / R3) / N)
+    + rate d (d the distance outside the core's cone): the tetrahedra start at the
+    size of the faces they sit on and grow at the same rate everywhere, so the jet's
+    outer part, beyond the core, is meshed finer where the jet is narrow. At most the
+    far-field size.
     """
     assert spec.jet_core is not None
     sizes, core = spec.sizes, spec.jet_core
-    rate = (sizes.jet - sizes.nozzle) / sizes.transition_length
     field = gmsh.model.mesh.field
     distance = field.add("Distance")
     field.setNumbers(distance, "SurfacesList", outer_walls)
@@ -153,15 +165,15 @@ def _size_field(spec: MeshSpec, outer_walls: list[int]) -> None:
     field.setNumber(near_body, "DistMin", 0.0)
     field.setNumber(near_body, "DistMax", sizes.transition_length)
     r3 = spec.nozzle.outlet_diameter / 2
-    along = f"min(max(x, 0), {core.length!r})"
-    widening = f"(1 + {core.slope!r} * {along} / {r3!r})"
+    along = "max(x, 0)"
+    spread = f"(1 + {core.slope!r} * {along} / {r3!r})"  # of every radius of the core
     outer = r3 + spec.nozzle.wall_thickness  # the lip ring's radius at the exit
-    outside = (
-        f"(max(0, sqrt(y * y + z * z) - {outer!r} * {widening}) + max(0, x - {core.length!r}))"
-    )
+    around = f"({2 * math.pi * outer / _around(spec)!r} * {spread})"
+    mantle = f"(0.5 * ({mantle_cell_size(sizes.nozzle, core.slope, r3, along)} + {around}))"
+    outside = f"max(0, sqrt(y * y + z * z) - {outer!r} * {spread})"
     near_core = field.add("MathEval")
     field.setString(
-        near_core, "F", f"min({sizes.jet!r}, {sizes.nozzle!r} * {widening} + {rate!r} * {outside})"
+        near_core, "F", f"min({sizes.jet!r}, {mantle} + {sizes.growth_rate!r} * {outside})"
     )
     size = field.add("Min")
     field.setNumbers(size, "FieldsList", [near_body, near_core])
@@ -177,8 +189,10 @@ def build_full(spec: MeshSpec) -> SceneModel:
     x_back = -box.behind_exit
     back_ring, outer_walls, lip = _nozzle_body(spec, og, x_back)
     core = _jet_core(spec, og, lip)
-    back, front, sides = _box_faces(x_back, box.wall_distance, box.half_width, back_ring)
-    jet_shell = [back, front, *sides, *outer_walls, *core.mantle, *core.end]
+    back, front, sides = _box_faces(
+        x_back, box.wall_distance, box.half_width, back_ring, core.end_ring.arcs
+    )
+    jet_shell = [back, front, *sides, *outer_walls, *core.mantle]
     jet = geo.addVolume([geo.addSurfaceLoop(jet_shell)])
     gmsh.model.geo.synchronize()
 
@@ -189,7 +203,7 @@ def build_full(spec: MeshSpec) -> SceneModel:
         patches={
             "inlet": og.inlet.surfaces,
             "nozzleWall": nozzle_wall,
-            "sprayedWall": [front],
+            "sprayedWall": [front, *core.end],
             "atmosphere": [back, *sides],
         },
         zones={"nozzle": og.volumes, "jet": [*core.volumes, jet]},
@@ -197,7 +211,7 @@ def build_full(spec: MeshSpec) -> SceneModel:
             "nozzleWall": [(s, "inward") for s in og.wall_surfaces]
             + [(s, "outward") for s in outer_walls]
             + [(s, "+x") for s in core.annulus],
-            "sprayedWall": [(front, "-x")],
+            "sprayedWall": [(s, "-x") for s in (front, *core.end)],
             "inlet": [(s, "+x") for s in og.inlet.surfaces],
         },
         triangulate=core.mantle,

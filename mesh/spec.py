@@ -7,7 +7,6 @@ Each scene reads only the parameters it uses (see docs/mesh.md).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from casesetup import CaseParameters, ParameterError
@@ -40,18 +39,15 @@ class JetBox:
 
 @dataclass(frozen=True)
 class JetCore:
-    """The nozzle's O-grid continued downstream of the exit (full scene).
+    """The nozzle's O-grid continued downstream of the exit to the sprayed wall (full scene).
 
     Attributes
     ----------
-    length : float
-        It ends at x = length [m].
     slope : float
-        The O-grid's radius grows as D3/2 + slope * x, every other radius of the core
+        The O-grid's radius grows as D3/2 + slope x, every other radius of the core
         (the lip ring's, R3 + t at the exit) by the same factor; 0 makes a cylinder.
     """
 
-    length: float
     slope: float
 
 
@@ -69,12 +65,30 @@ class FreeJetDomain:
 
 @dataclass(frozen=True)
 class MeshSizes:
-    """Cell sizes of one level (already multiplied by the level's factor) [m]."""
+    """Cell sizes and counts of one level (sizes already multiplied by the level's factor).
+
+    Attributes
+    ----------
+    nozzle : float
+        Axial cell length in the nozzle (and of the jet core's first cells) [m].
+    jet : float
+        The largest cell: away from the jet (full: ``farFieldCellSize``; freeJet:
+        ``jetCellSize``, outside the refined cone) [m].
+    growth_rate : float
+        Unstructured cells grow by this much per metre of distance from the nozzle
+        body and the jet (core or cone) [m/m].
+    transition_length : float
+        Distance over which the size grows from the nozzle size to ``jet``:
+        (jet - nozzle) / growth_rate [m].
+    circumferential_cells : int or None
+        Cells around the nozzle, a multiple of 4 (None for the wedge).
+    """
 
     nozzle: float
     jet: float
-    transition_length: float  # distance over which the size grows from nozzle to jet
-    circumferential_cells: int | None  # around the nozzle (multiple of 4); None for the wedge
+    growth_rate: float
+    transition_length: float
+    circumferential_cells: int | None
 
 
 @dataclass(frozen=True)
@@ -175,18 +189,36 @@ def _outer_clearance(params: CaseParameters, name: str, nozzle: NozzleGeometry) 
 
 def _sizes(params: CaseParameters, factor: float, nozzle: NozzleGeometry, scene: str) -> MeshSizes:
     h_nozzle = factor * params.scalar("mesh/nozzleCellSize", gt=0)
-    uses_jet = scene != "nozzle"
-    h_jet = factor * params.scalar("mesh/jetCellSize", gt=0) if uses_jet else h_nozzle
-    transition = params.scalar("mesh/transitionLength", gt=0) if uses_jet else 0.0
     around = None
     if scene != "freeJet":  # the wedge has no circumference
-        n_min = params.scalar("mesh/nozzleCircumferentialCells", ge=8)
-        # The nozzle size along the mixing section's wall, but never fewer cells than the
-        # minimum, which bounds the faceting error of the volume.
-        cells = max(math.pi * nozzle.mixing_diameter / h_nozzle, n_min)
-        around = 4 * math.ceil(cells / 4 - 1e-9)
+        # Every level scales the count like the sizes, so the levels are one family
+        # (same blocks, every cell size times the factor): N = N_1 / factor.
+        n_1 = params.scalar("mesh/circumferentialCells", ge=8)
+        around = 4 * max(2, round(n_1 / (4 * factor)))
+    if scene == "freeJet":
+        h_jet = factor * params.scalar("mesh/jetCellSize", gt=0)
+        transition = params.scalar("mesh/transitionLength", gt=0)
+        rate = (h_jet - h_nozzle) / transition
+    elif scene == "full":
+        h_jet = factor * params.scalar("mesh/farFieldCellSize", gt=0)
+        rate = factor * params.scalar("mesh/cellGrowthRate", gt=0, le=1)
+        transition = (h_jet - h_nozzle) / rate
+    else:
+        h_jet, rate, transition = h_nozzle, 0.0, 0.0
+    if scene != "nozzle" and h_jet < h_nozzle:
+        name = "mesh/jetCellSize" if scene == "freeJet" else "mesh/farFieldCellSize"
+        raise _refuse(
+            params,
+            name,
+            h_jet / factor,
+            f">= mesh/nozzleCellSize = {h_nozzle / factor:g} (cells grow away from the nozzle)",
+        )
     return MeshSizes(
-        nozzle=h_nozzle, jet=h_jet, transition_length=transition, circumferential_cells=around
+        nozzle=h_nozzle,
+        jet=h_jet,
+        growth_rate=rate,
+        transition_length=transition,
+        circumferential_cells=around,
     )
 
 
@@ -213,26 +245,16 @@ def _free_jet(params: CaseParameters, nozzle: NozzleGeometry) -> FreeJetDomain:
 
 
 def _jet_core(params: CaseParameters, nozzle: NozzleGeometry, box: JetBox) -> JetCore:
-    core = JetCore(
-        length=params.scalar("mesh/jetCoreLength", gt=0),
-        slope=params.scalar("mesh/jetCoreSlope", ge=0),
-    )
-    if core.length >= box.wall_distance:
-        raise _refuse(
-            params,
-            "mesh/jetCoreLength",
-            core.length,
-            f"< geometry/wallDistance = {box.wall_distance:g} (the jet core ends before the wall)",
-        )
+    core = JetCore(slope=params.scalar("mesh/jetCoreSlope", ge=0))
     # Every radius of the core grows by 1 + slope x / R3; the lip ring's outer one is R3 + t.
     r3, lip = nozzle.outlet_diameter / 2, nozzle.outlet_diameter / 2 + nozzle.wall_thickness
-    if lip * (1 + core.slope * core.length / r3) >= box.half_width:
-        limit = (box.half_width / lip - 1) * r3 / core.length
+    if lip * (1 + core.slope * box.wall_distance / r3) >= box.half_width:
+        limit = (box.half_width / lip - 1) * r3 / box.wall_distance
         raise _refuse(
             params,
             "mesh/jetCoreSlope",
             core.slope,
-            f"< {limit:g} (the jet core, outer radius (D3/2 + t)(1 + slope jetCoreLength / "
+            f"< {limit:g} (the jet core, outer radius (D3/2 + t)(1 + slope wallDistance / "
             f"(D3/2)), must end inside geometry/domainHalfWidth = {box.half_width:g})",
         )
     return core

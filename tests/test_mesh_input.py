@@ -25,8 +25,26 @@ BAD_INPUT = {
     "negative jet cells": (
         "mesh/jetCellSize",
         -0.02,
-        "full",
+        "freeJet",
         "mesh/jetCellSize = -0.02 must be > 0",
+    ),
+    "far field finer than the nozzle": (
+        "mesh/farFieldCellSize",
+        0.002,
+        "full",
+        "mesh/farFieldCellSize = 0.002 must be >= mesh/nozzleCellSize = 0.003",
+    ),
+    "sizes growing faster than the distance": (
+        "mesh/cellGrowthRate",
+        1.5,
+        "full",
+        "mesh/cellGrowthRate = 1.5 must be <= 1",
+    ),
+    "too few cells around the nozzle": (
+        "mesh/circumferentialCells",
+        6,
+        "nozzle",
+        "mesh/circumferentialCells = 6 must be >= 8",
     ),
     "zero level factor": ("mesh/levelFactors/quick", 0, "full", "quick = 0 must be > 0"),
     "zero wall thickness": (
@@ -71,24 +89,18 @@ BAD_INPUT = {
         "full",
         "geometry/domainBehindExit = 0.5 must be < the nozzle length L1 + L2 + L3 = 0.37",
     ),
-    "jet core reaching the wall": (
-        "mesh/jetCoreLength",
-        1.2,
-        "full",
-        "mesh/jetCoreLength = 1.2 must be < geometry/wallDistance = 1.2",
-    ),
     "narrowing jet core": (
         "mesh/jetCoreSlope",
         -0.1,
         "full",
         "mesh/jetCoreSlope = -0.1 must be >= 0",
     ),
-    # (D3/2 + t)(1 + slope L / (D3/2)) < half width: slope < (0.5 / 0.024 - 1) 0.019 / 1.0.
+    # (D3/2 + t)(1 + slope L_w / (D3/2)) < half width: slope < (0.5 / 0.024 - 1) 0.019 / 1.2.
     "jet core wider than the box": (
         "mesh/jetCoreSlope",
         0.4,
         "full",
-        "mesh/jetCoreSlope = 0.4 must be < 0.376833",
+        "mesh/jetCoreSlope = 0.4 must be < 0.314028",
     ),
     "free-jet cone outside the domain": (
         "mesh/freeJetConeSlope",
