@@ -351,15 +351,20 @@ def probe_history(case_dir: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndar
     return np.array(times), np.array(locations), velocity
 
 
-# --- mass flows -------------------------------------------------------------------------
+# --- mass flows ---------------------------------------------------------------------------
+
+FLUID_FRACTION = "voidFraction"  # cfdDemFoam's fluid volume fraction (two-way coupling)
+FLUID_VOLUME_MONITOR = "postProcessing/air_fluidVolume"  # cases/common/air coupled monitor
 
 
 @dataclass(frozen=True)
 class PatchFlow:
-    """Mass flows through one boundary patch [kg/s], from its face fluxes rho * phi_f.
+    """Air mass flows through one boundary patch [kg/s], rho alpha_f phi_f over its faces.
 
-    ``inflow`` sums the faces where air enters, ``outflow`` those where it leaves
-    (both >= 0).
+    phi_f is the face volume flux of the velocity U and alpha_f the face fluid fraction
+    of the continuity equation d(alpha)/dt + div(alpha_f phi) = 0: the void fraction in
+    a two-way coupled run, 1 otherwise. ``inflow`` sums the faces where air enters,
+    ``outflow`` those where it leaves (both >= 0).
     """
 
     patch: str
@@ -378,13 +383,71 @@ def _face_values(value: object) -> np.ndarray:
     return np.atleast_1d(np.asarray(value, dtype=float))
 
 
-def patch_flows(case_dir: str | Path, time_name: str, density: float) -> list[PatchFlow]:
-    """Per-patch mass flows of a written time, from ``phi`` (reconstructed or per processor).
+def fluid_fraction_field(
+    params: CaseParameters, case_dir: str | Path, time_name: str
+) -> str | None:
+    """The field whose face values weight the air's flux at a written time.
+
+    ``voidFraction`` in a two-way coupled run (``cfdDem/mode twoWay``, which writes it
+    with every time); None (alpha = 1) for the air alone (no such field written) and
+    for one-way or frozen-air coupling, whose air equations ignore the particles.
+    """
+    if not params.has("cfdDem/mode"):
+        return None
+    if params.word("cfdDem/mode", ("twoWay", "oneWay", "frozenAir")) != "twoWay":
+        return None
+    case_dir = Path(case_dir)
+    written = any(
+        (root / time_name / FLUID_FRACTION).is_file()
+        for root in (case_dir, case_dir / "processor0")
+    )
+    return FLUID_FRACTION if written else None
+
+
+def patch_fluid_fractions(root: Path, time_name: str, fraction: str) -> dict[str, np.ndarray]:
+    """Face values of the fluid fraction on every patch of one (processor) directory.
+
+    A patch entry with a ``value`` gives them; otherwise (zeroGradient, as cfdDemFoam
+    writes it) each face takes its owner cell's value, as OpenFOAM evaluates it.
+    """
+    from foamlib import FoamFieldFile, FoamFile
+
+    path = root / time_name / fraction
+    if not path.is_file():
+        raise MissingInputError(path, f"no {fraction}: cannot weight the face fluxes")
+    field = FoamFieldFile(path)
+    internal = field.internal_field
+    owner = boundary = None
+    out: dict[str, np.ndarray] = {}
+    for patch, entries in field.boundary_field.items():
+        if "value" in entries:
+            out[str(patch)] = _face_values(entries["value"])
+            continue
+        if boundary is None:
+            mesh = root / "constant" / "polyMesh"
+            boundary = {str(n): e for n, e in FoamFile(mesh / "boundary")[None]}
+            owner = np.asarray(FoamFile(mesh / "owner")[None], dtype=np.int64)
+        start, n = int(boundary[str(patch)]["startFace"]), int(boundary[str(patch)]["nFaces"])
+        cells = owner[start : start + n]
+        if np.ndim(internal) == 0:
+            out[str(patch)] = np.full(n, float(internal))
+        else:
+            out[str(patch)] = np.asarray(internal, dtype=float)[cells]
+    return out
+
+
+def patch_flows(
+    case_dir: str | Path, time_name: str, density: float, fraction: str | None = None
+) -> list[PatchFlow]:
+    """Per-patch air mass flows of a written time, rho alpha_f phi_f (:class:`PatchFlow`).
+
+    ``phi`` is read reconstructed or per processor; ``fraction`` names the fluid-fraction
+    field (``fluid_fraction_field``), None for alpha = 1.
 
     Raises
     ------
     MissingInputError
-        ``phi`` was not written at that time.
+        ``phi`` (or the fraction field) was not written at that time.
     """
     from foamlib import FoamFieldFile
 
@@ -395,14 +458,53 @@ def patch_flows(case_dir: str | Path, time_name: str, density: float) -> list[Pa
         path = root / time_name / "phi"
         if not path.is_file():
             raise MissingInputError(path, "no face fluxes phi: cannot compute mass flows")
+        alpha = patch_fluid_fractions(root, time_name, fraction) if fraction else {}
         for patch, entries in FoamFieldFile(path).boundary_field.items():
             if entries.get("type") in _CONSTRAINT_PATCHES or "value" not in entries:
                 continue
-            phi = _face_values(entries["value"])
+            flux = _face_values(entries["value"])
+            if fraction:
+                flux = flux * alpha[str(patch)]
             flow = sums.setdefault(str(patch), [0.0, 0.0])
-            flow[0] += -density * float(phi[phi < 0].sum())
-            flow[1] += density * float(phi[phi > 0].sum())
+            flow[0] += -density * float(flux[flux < 0].sum())
+            flow[1] += density * float(flux[flux > 0].sum())
     return [PatchFlow(patch, inflow, outflow) for patch, (inflow, outflow) in sums.items()]
+
+
+def air_storage_rate(case_dir: str | Path, time_name: str, density: float) -> float | None:
+    """Rate of change of the air mass in the domain at a written time [kg/s].
+
+    rho d/dt of the fluid volume integral(alpha dV), from the coupled run's monitor
+    ``air_fluidVolume`` (every step), differentiated as the solver's backward scheme
+    does (second order, variable steps; first order at the second step). None when the
+    monitor is missing or has no step before the time: the volume is then taken constant.
+    """
+    files = sorted(
+        Path(case_dir).glob(f"{FLUID_VOLUME_MONITOR}/*/volFieldValue.dat"),
+        key=lambda p: float(p.parent.name),
+    )
+    rows = []
+    for path in files:
+        for line in path.read_text().splitlines():
+            if line and not line.startswith("#"):
+                numbers = [float(v) for v in _NUMBER.findall(line)]
+                rows.append(numbers[:2])
+    if not rows:
+        return None
+    data = np.array(rows)
+    t = float(time_name)
+    upto = data[data[:, 0] <= t * (1 + 1e-12) + 1e-15]
+    if len(upto) < 2 or not math.isclose(upto[-1, 0], t, rel_tol=1e-9, abs_tol=1e-12):
+        return None
+    (t2, v2), (t1, v1) = upto[-2], upto[-1]
+    dt = t1 - t2
+    if len(upto) == 2:
+        return density * (v1 - v2) / dt
+    t3, v3 = upto[-3]
+    dt0 = t2 - t3
+    c = 1 + dt / (dt + dt0)
+    c00 = dt * dt / (dt0 * (dt + dt0))
+    return density * (c * v1 - (c + c00) * v2 + c00 * v3) / dt
 
 
 # --- metrics ----------------------------------------------------------------------------
@@ -418,8 +520,9 @@ class AirMetrics:
     linearly from the cell-to-point field of VTK's OpenFOAM reader.
 
     - exit_centre_velocity: |U| at (-1e-4 m, 0, 0), just inside the exit plane [m/s].
-    - exit_mean_velocity: inlet volume flow / (pi D3^2 / 4) [m/s].
-    - inlet_mean_velocity: inlet volume flow / inlet patch area [m/s].
+    - exit_mean_velocity: inlet air volume flow / (pi D3^2 / 4) [m/s].
+    - inlet_mean_velocity: inlet air volume flow / inlet patch area [m/s]: the mean
+      superficial velocity alpha U at the inlet (U itself for the air alone).
     - near_wall_axis_velocity: |U| on the axis at x = L_w - d_w, where the jet enters
       the near-wall zone of depth d_w (default 0.1 m) [m/s]; None without a sprayed wall.
     - near_wall_max_velocity: the largest cell |U| with L_w - d_w <= x [m/s]; None
@@ -440,7 +543,12 @@ class AirMetrics:
       mesh, which is symmetric by construction.
     - inlet_mass_flow: air entering through ``inlet``; entrained_mass_flow: entering
       through every other patch (``atmosphere``); outflow_mass_flow: leaving through all
-      patches; mass_imbalance: (in - out) / in [kg/s, kg/s, kg/s, 1].
+      patches [kg/s]; each the sum of rho alpha_f phi_f over the faces (:class:`PatchFlow`;
+      fluid_fraction names the field of alpha_f, None for alpha = 1).
+    - air_storage_rate: rho d/dt of the air volume in the domain, integral(alpha dV)
+      (:func:`air_storage_rate`; None for the air alone, where it is 0) [kg/s]: in a
+      two-way coupled run the particles entering the domain displace air.
+    - mass_imbalance: (in - out - air_storage_rate) / in, in = inlet + entrained [1].
     - centreline: x, |U|, u and the static gauge pressure rho p_k [Pa] at 401 points
       from x_in to x_end on the axis; exit_profile: r (signed, along y at z = 0, and
       along z at y = 0), |U| and u at 81 points across the exit, 1e-4 m upstream of it.
@@ -465,6 +573,8 @@ class AirMetrics:
     inlet_mass_flow: float
     entrained_mass_flow: float
     outflow_mass_flow: float
+    fluid_fraction: str | None
+    air_storage_rate: float | None
     mass_imbalance: float
     patch_flows: list[PatchFlow] = field(repr=False)
     centreline: dict[str, list[float]] = field(repr=False)
@@ -562,7 +672,8 @@ def air_metrics(
     case_dir = Path(case_dir).resolve()
     if not case_dir.is_dir():
         raise RunDirectoryError(case_dir, "not a directory")
-    scene = air_scene(load_parameters(case_dir))
+    params = load_parameters(case_dir)
+    scene = air_scene(params)
     with open_fields(case_dir, time) as fields:
         time_name = fields.time_name
         kinematic = _kinematic_pressure(case_dir, time_name)
@@ -597,7 +708,9 @@ def air_metrics(
         inlet_area = fields.inlet_area
         wedge_fraction = fields.wedge_fraction
 
-    flows = patch_flows(case_dir, time_name, scene.density)
+    fraction = fluid_fraction_field(params, case_dir, time_name)
+    flows = patch_flows(case_dir, time_name, scene.density, fraction)
+    storage = air_storage_rate(case_dir, time_name, scene.density) if fraction else None
     scale = 1.0 / wedge_fraction  # a wedge carries that fraction of the full jet
     flows = [PatchFlow(f.patch, f.inflow * scale, f.outflow * scale) for f in flows]
     inlet_flow = sum(f.inflow for f in flows if f.patch == "inlet")
@@ -626,7 +739,11 @@ def air_metrics(
         inlet_mass_flow=inlet_flow,
         entrained_mass_flow=entrained,
         outflow_mass_flow=outflow,
-        mass_imbalance=(total_in - outflow) / total_in if total_in > 0 else math.nan,
+        fluid_fraction=fraction,
+        air_storage_rate=storage,
+        mass_imbalance=(total_in - outflow - (storage or 0.0)) / total_in
+        if total_in > 0
+        else math.nan,
         patch_flows=flows,
         centreline={
             "x": x_axis.tolist(),
@@ -708,6 +825,7 @@ def summary(metrics: AirMetrics) -> str:
             f"  symmetry error (axial)    {fmt(metrics.axial_symmetry_error)}",
             f"  mass flow in / out        {fmt(total_in, 'kg/s')}"
             f" / {fmt(metrics.outflow_mass_flow, 'kg/s')}",
+            f"  air storage rate          {fmt(metrics.air_storage_rate, 'kg/s')}",
             f"  mass imbalance            {fmt(metrics.mass_imbalance)}",
         ]
     )

@@ -151,3 +151,54 @@ def test_known_velocity_field_gives_known_centreline(tmp_path) -> None:
     refs = html_references(report / "index.html")
     assert "air_centreline.png" in refs and "air_speed_z0.png" in refs
     assert all((report / r).is_file() for r in refs)
+
+
+# Void fraction falling linearly across the duct (y from -HALF to HALF), 1 -> ALPHA_LOW.
+ALPHA_LOW = 0.5
+ALPHA_ATMOSPHERE = 0.6  # a patch whose fraction is written as a value of its own
+
+
+def test_air_mass_flow_on_a_known_void_fraction(tmp_path) -> None:
+    """The report's air mass flow is the integral of rho alpha_f phi over each patch.
+
+    Plug flow U0 through the duct (phi_f = U0 |S_f| at the inlet faces); a two-way
+    coupled run's void fraction alpha(y) = 1 - (1 - ALPHA_LOW)(y + h)/(2h) in the cells,
+    zeroGradient at the inlet (the faces take their cells' values, as cfdDemFoam writes
+    it) and a fixed ALPHA_ATMOSPHERE on the outlet. Closed form, inlet: rho U0 (2h)^2
+    times the mean of alpha across the duct, (1 + ALPHA_LOW) / 2, exact for the cell
+    values too (the midpoint rule integrates a linear profile exactly on the uniform
+    4 x 4 inlet faces); outlet: rho U0 (2h)^2 ALPHA_ATMOSPHERE. Tolerance 1e-9: the
+    10-digit ASCII fields.
+    """
+    case = box_duct(tmp_path / "box")
+    run(["blockMesh"], case)
+    run(["simpleFoam"], case)
+    run(["postProcess", "-func", "writeCellCentres", "-latestTime"], case)
+    latest = case / "3"
+    y = np.asarray(FoamFieldFile(latest / "C").internal_field)[:, 1]
+    alpha = 1 - (1 - ALPHA_LOW) * (y + HALF) / (2 * HALF)
+    (latest / "voidFraction").write_text(
+        "FoamFile { version 2.0; format ascii; class volScalarField; object voidFraction; }\n"
+        "dimensions [0 0 0 0 0 0 0];\n"
+        f"internalField nonuniform List<scalar> {len(alpha)} ("
+        + " ".join(f"{a:.12g}" for a in alpha)
+        + ");\nboundaryField { inlet { type zeroGradient; } sides { type zeroGradient; }\n"
+        f"  atmosphere {{ type fixedValue; value uniform {ALPHA_ATMOSPHERE}; }} }}\n"
+    )
+
+    proc = run_cli("report", str(case))
+    assert proc.returncode == 0, proc.stderr
+    air = json.loads((case / "report" / "metrics.json").read_text())["air"]
+    rho = 1.225
+    area = (2 * HALF) ** 2
+    assert air["fluid_fraction"] == "voidFraction"
+    assert air["inlet_mass_flow"] == pytest.approx(rho * U0 * area * (1 + ALPHA_LOW) / 2, rel=1e-9)
+    flows = {f["patch"]: f for f in air["patch_flows"]}
+    assert flows["atmosphere"]["outflow"] == pytest.approx(
+        rho * U0 * area * ALPHA_ATMOSPHERE, rel=1e-9
+    )
+    assert flows["atmosphere"]["inflow"] == 0
+    # No fluid-volume monitor in this run: no storage term, in - out over in.
+    assert air["air_storage_rate"] is None
+    mean_inlet = (1 + ALPHA_LOW) / 2
+    assert air["mass_imbalance"] == pytest.approx(1 - ALPHA_ATMOSPHERE / mean_inlet, rel=1e-9)
