@@ -10,6 +10,7 @@ Command line::
 
     python -m postprocessing.air check CASE     # refuse bad air/cfd parameters
     python -m postprocessing.air metrics CASE [--time T]
+    python -m postprocessing.air supply CASE    # constant/airSupply: rho U_in A_inlet
 """
 
 from __future__ import annotations
@@ -441,8 +442,10 @@ def patch_flows(
 ) -> list[PatchFlow]:
     """Per-patch air mass flows of a written time, rho alpha_f phi_f (:class:`PatchFlow`).
 
-    ``phi`` is read reconstructed or per processor; ``fraction`` names the fluid-fraction
-    field (``fluid_fraction_field``), None for alpha = 1.
+    ``phi`` is read reconstructed or per processor, a volume flux times ``density`` (an
+    incompressible solver's) or a mass flux as it is (a compressible solver's, whose
+    alpha_f is 1); ``fraction`` names the fluid-fraction field
+    (``fluid_fraction_field``), None for alpha = 1.
 
     Raises
     ------
@@ -459,16 +462,66 @@ def patch_flows(
         if not path.is_file():
             raise MissingInputError(path, "no face fluxes phi: cannot compute mass flows")
         alpha = patch_fluid_fractions(root, time_name, fraction) if fraction else {}
-        for patch, entries in FoamFieldFile(path).boundary_field.items():
+        phi = FoamFieldFile(path)
+        # A compressible solver's phi is a mass flux [kg/s] already.
+        scale = 1.0 if float(getattr(phi.dimensions, "mass", 0)) == 1 else density
+        for patch, entries in phi.boundary_field.items():
             if entries.get("type") in _CONSTRAINT_PATCHES or "value" not in entries:
                 continue
             flux = _face_values(entries["value"])
             if fraction:
                 flux = flux * alpha[str(patch)]
             flow = sums.setdefault(str(patch), [0.0, 0.0])
-            flow[0] += -density * float(flux[flux < 0].sum())
-            flow[1] += density * float(flux[flux > 0].sum())
+            flow[0] += -scale * float(flux[flux < 0].sum())
+            flow[1] += scale * float(flux[flux > 0].sum())
     return [PatchFlow(patch, inflow, outflow) for patch, (inflow, outflow) in sums.items()]
+
+
+def patch_area(case_dir: str | Path, patch: str) -> float:
+    """Meshed area of a patch, sum of |S_f| over its faces (``constant/polyMesh``) [m2].
+
+    The air-only mass flow of a fixed inlet velocity U_in is rho U_in times the inlet's
+    meshed area (an N-gon, docs/mesh.md), the flow a compressible run is given.
+    """
+    from foamlib import FoamFile
+
+    poly = Path(case_dir) / "constant" / "polyMesh"
+    boundary = {str(n): e for n, e in FoamFile(poly / "boundary")[None]}
+    if patch not in boundary:
+        raise MissingInputError(poly / "boundary", f"no patch {patch}")
+    points = np.asarray(FoamFile(poly / "points")[None], dtype=float)
+    faces = FoamFile(poly / "faces")[None]
+    start, n = int(boundary[patch]["startFace"]), int(boundary[patch]["nFaces"])
+    area = 0.0
+    for face in faces[start : start + n]:
+        p = points[np.asarray(face)]
+        area += float(np.linalg.norm(0.5 * np.cross(p, np.roll(p, -1, axis=0)).sum(axis=0)))
+    return area
+
+
+SUPPLY_FILE = "constant/airSupply"
+
+
+def write_air_supply(case_dir: str | Path) -> float:
+    """Write ``constant/airSupply``: the air mass flow rho U_in A_inlet [kg/s].
+
+    One dictionary entry, ``air_supplyMassFlowRate``, for a case whose inlet fixes the
+    mass flow (cases/nozzleAirCompressible); A_inlet is the meshed inlet area.
+    """
+    case_dir = Path(case_dir)
+    params = load_parameters(case_dir)
+    flow = (
+        params.scalar("air/density", gt=0)
+        * params.scalar("air/inletVelocity", gt=0)
+        * patch_area(case_dir, "inlet")
+    )
+    write_atomically(
+        case_dir / SUPPLY_FILE,
+        "FoamFile { version 2.0; format ascii; class dictionary; object airSupply; }\n"
+        "// rho U_in A_inlet: air/density x air/inletVelocity x the meshed inlet area\n"
+        f"air_supplyMassFlowRate {flow!r};\n",
+    )
+    return flow
 
 
 def air_storage_rate(case_dir: str | Path, time_name: str, density: float) -> float | None:
@@ -549,7 +602,8 @@ class AirMetrics:
       (:func:`air_storage_rate`; None for the air alone, where it is 0) [kg/s]: in a
       two-way coupled run the particles entering the domain displace air.
     - mass_imbalance: (in - out - air_storage_rate) / in, in = inlet + entrained [1].
-    - centreline: x, |U|, u and the static gauge pressure rho p_k [Pa] at 401 points
+    - centreline: x, |U|, u and the static gauge pressure [Pa] (rho p_k of an incompressible
+      run, p - air/ambientPressure of a compressible one) at 401 points
       from x_in to x_end on the axis; exit_profile: r (signed, along y at z = 0, and
       along z at y = 0), |U| and u at 81 points across the exit, 1e-4 m upstream of it.
     """
@@ -678,6 +732,10 @@ def air_metrics(
         time_name = fields.time_name
         kinematic = _kinematic_pressure(case_dir, time_name)
         p_scale = scene.density if kinematic else 1.0
+        # A compressible run's p is absolute: the gauge pressure is p - ambient.
+        p_offset = 0.0
+        if not kinematic and params.has("air/ambientPressure"):
+            p_offset = params.scalar("air/ambientPressure", gt=0)
 
         x_axis = np.linspace(scene.nozzle.inlet_x, scene.domain_end, CENTRELINE_POINTS)
         axis = fields.sample(np.c_[x_axis, np.zeros((x_axis.size, 2))])
@@ -749,7 +807,7 @@ def air_metrics(
             "x": x_axis.tolist(),
             "speed": _speed(axis["U"]).tolist(),
             "axialVelocity": axis["U"][:, 0].tolist(),
-            "staticPressure": (p_scale * axis["p"]).tolist(),
+            "staticPressure": (p_scale * axis["p"] - p_offset).tolist(),
         },
         exit_profile={
             "r": r_exit.tolist(),
@@ -848,12 +906,17 @@ def main(argv: list[str] | None = None) -> int:
     metrics.add_argument(
         "--near-wall-distance", type=float, default=NEAR_WALL_DISTANCE, help="d_w [m]"
     )
+    supply = commands.add_parser("supply", help=f"write {SUPPLY_FILE}: rho U_in A_inlet")
+    supply.add_argument("case", type=Path)
     args = parser.parse_args(argv)
     try:
         if args.command == "check":
             for warning in check_parameters(args.case):
                 print(f"warning: {warning}")
             print(f"{args.case}: air and cfd parameters OK")
+        elif args.command == "supply":
+            flow = write_air_supply(args.case)
+            print(f"{args.case / SUPPLY_FILE}: air_supplyMassFlowRate {flow:.10g} kg/s")
         else:
             result = air_metrics(args.case, args.time, args.near_wall_distance)
             paths = write_air_metrics(result)
