@@ -50,6 +50,13 @@ LEVEL_ORDER = ("quick", "coarse", "medium", "fine")
 # Centreline stations of the full scene [m]: in the acceleration section, at the exit,
 # in the jet, and where the axis enters the 0.1 m near-wall zone (wall at 1.2 m).
 STATIONS = (-0.075, 0.0, 0.1, 0.2, 0.4, 0.6, 0.8, 1.0, 1.1)
+# The issue's table: exit centre, centreline stations, near-wall axis speed, max Mach.
+REPORTED = ("exitCentreVelocity", "U(x=0.2)", "U(x=0.4)", "U(x=0.8)", "U(x=1.1)")
+REPORTED += ("nearWallAxisVelocity", "maxMach")
+# The default coupled level (docs/air_verification.md): the cheapest whose centreline
+# stays within RULE_BOUND x U_exit of the Richardson estimate from the exit to RULE_END.
+RULE_BOUND = 0.10
+RULE_END = 0.8  # [m]
 _STEP = re.compile(r"^Running (.+?) \(log: log\.(\S+)\)$")
 _DONE = re.compile(r"^\s+done in (\d+) s$")
 
@@ -138,6 +145,7 @@ def level_values(case_name: str, record: dict) -> dict[str, float]:
     m = air_metrics(case)
     x = np.asarray(m.centreline["x"])
     speed = np.asarray(m.centreline["speed"])
+    record["centreline"] = {"x": x.tolist(), "speed": speed.tolist()}
     values = {f"U(x={s:g})": float(np.interp(s, x, speed)) for s in STATIONS}
     values.update(
         exitCentreVelocity=m.exit_centre_velocity,
@@ -226,6 +234,96 @@ def table(case_name: str, levels: list[dict], extrapolated: dict, used: list[str
     return "\n".join(lines) + "\n"
 
 
+def centreline_richardson(used: list[dict]) -> tuple[np.ndarray, np.ndarray, float]:
+    """Richardson estimate of the centreline |U| from the exit to RULE_END.
+
+    One observed order p for the whole segment, from the RMS differences of the three
+    levels (fine f1, f2, f3, one refinement ratio r): p = ln(|u3 - u2| / |u2 - u1|) /
+    ln r; then u_R(x) = u1 + (u1 - u2) / (r^p - 1) at every x (a pointwise p is
+    meaningless where the levels cross). Returns x, u_R(x) and p.
+    """
+    f1, f2, _ = used
+    x = np.linspace(0.0, RULE_END, 161)
+    u1, u2, u3 = (np.interp(x, r["centreline"]["x"], r["centreline"]["speed"]) for r in used)
+    ratio = f2["factor"] / f1["factor"]
+    e21 = np.sqrt(np.mean((u2 - u1) ** 2))
+    e32 = np.sqrt(np.mean((u3 - u2) ** 2))
+    order = math.log(e32 / e21) / math.log(ratio) if e21 > 0 and e32 > 0 else math.nan
+    if not order > 0:
+        return x, np.full_like(x, np.nan), order
+    return x, u1 + (u1 - u2) / (ratio**order - 1), order
+
+
+def centreline_error(rec: dict, x: np.ndarray, reference: np.ndarray, u_ref: float) -> float:
+    """Largest |u(x) - reference(x)| over x, in % of u_ref."""
+    u = np.interp(x, rec["centreline"]["x"], rec["centreline"]["speed"])
+    return float(100 * np.nanmax(np.abs(u - reference)) / u_ref)
+
+
+def free_jet_centreline(run_dir: Path) -> tuple[np.ndarray, np.ndarray]:
+    """Centreline x, |U| of a finished cases/freeJet run (the wedge's verification)."""
+    m = air_metrics(run_dir)
+    return np.asarray(m.centreline["x"]), np.asarray(m.centreline["speed"])
+
+
+def error_table(levels: list[dict], used: list[str], free_jet: Path | None) -> str:
+    """nozzleAir: each level's error against the Richardson estimate, and the default rule."""
+    by_name = {r["level"]: r for r in levels}
+    triple = [by_name[n] for n in used] if used else []
+    extrapolated = richardson(levels)[0] if triple else {}
+    lines = []
+    if not triple:
+        return "No three levels of one refinement ratio: no Richardson estimate.\n"
+    x, u_rich, order = centreline_richardson(triple)
+    u_ref = extrapolated.get("exitCentreVelocity", triple[0]["values"]["exitCentreVelocity"])
+    head = ["level", "cells"]
+    head += [
+        f"{k} [% of U_exit]" if k.startswith("U(") or "Velocity" in k else f"{k} [%]"
+        for k in REPORTED
+    ]
+    head += [f"max centreline error, exit to {RULE_END:g} m [% of U_exit]"]
+    fj = free_jet_centreline(free_jet) if free_jet else None
+    if fj is not None:
+        head += [f"max centreline diff. vs free-jet wedge, exit to {RULE_END:g} m [% of U_exit]"]
+    lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    passing = []
+    for rec in sorted(levels, key=lambda r: -r["factor"]):
+        row = [rec["level"], str(rec["cells"])]
+        for k in REPORTED:
+            v, e = rec["values"][k], extrapolated.get(k, math.nan)
+            if k == "maxMach":
+                row.append(f"{100 * (v / e - 1):+.1f}" if math.isfinite(e) else "n/a")
+            else:
+                row.append(f"{100 * (v - e) / u_ref:+.1f}" if math.isfinite(e) else "n/a")
+        err = centreline_error(rec, x, u_rich, u_ref)
+        row.append(f"{err:.1f}" if math.isfinite(err) else "n/a")
+        if math.isfinite(err) and err <= 100 * RULE_BOUND:
+            passing.append(rec)
+        if fj is not None:
+            row.append(f"{centreline_error(rec, x, np.interp(x, *fj), u_ref):.1f}")
+        lines.append("| " + " | ".join(row) + " |")
+    lines.append("")
+    lines.append(
+        f"Richardson estimate from {', '.join(used)}: "
+        + ", ".join(
+            f"{k} {extrapolated[k]:.4g}"
+            for k in REPORTED
+            if math.isfinite(extrapolated.get(k, math.nan))
+        )
+        + f"; centreline exit to {RULE_END:g} m with one observed order p = {order:.2f}."
+    )
+    if passing:
+        cheapest = min(passing, key=lambda r: r["cells"])
+        lines.append(
+            f"Rule (cheapest level within {100 * RULE_BOUND:g} % of U_exit of the Richardson "
+            f"centreline up to x = {RULE_END:g} m): {cheapest['level']} "
+            f"({cheapest['cells']} cells)."
+        )
+    else:
+        lines.append(f"Rule: no level within {100 * RULE_BOUND:g} % of U_exit.")
+    return "\n".join(lines) + "\n"
+
+
 def write_doc(doc: Path, case_name: str, text: str) -> None:
     """Replace the text between this case's markers in ``doc``."""
     begin, end = (
@@ -263,6 +361,12 @@ def main(argv: list[str] | None = None) -> int:
         help="finished runs of the case (Allrun output in RUN/allrun.out) to use as levels",
     )
     parser.add_argument("--doc", type=Path, help="Markdown file to write the table into")
+    parser.add_argument(
+        "--free-jet",
+        type=Path,
+        metavar="RUN",
+        help="nozzleAir: a finished cases/freeJet run whose centreline each level is compared with",
+    )
     args = parser.parse_args(argv)
     extra = {}
     for item in args.set:
@@ -298,6 +402,8 @@ def main(argv: list[str] | None = None) -> int:
     }
     write_atomically(record_file, json.dumps(result, indent=2, allow_nan=True))
     text = table(args.case, levels, extrapolated, used)
+    if args.case == "nozzleAir":
+        text += "\n" + error_table(levels, used, args.free_jet)
     state = result["source"]
     text += (
         f"\nSource: commit {state['commit']}, uncommitted mesh/air changes: "

@@ -26,9 +26,12 @@ within 8 % of the measured 0.545-0.58, the spread of the fits' own virtual origi
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
-from conftest import CASES, copy_case, run
+from casesetup import load_parameters
+from conftest import CASES, copy_case, run, set_parameters
 
+from postprocessing.air import air_metrics
 from postprocessing.jet_verification import EXPERIMENTS, jet_verification
 
 
@@ -58,3 +61,47 @@ def test_free_jet_self_similar_constants(free_jet) -> None:
     out = free_jet / "postProcessing/jetVerification" / result.time
     assert (out / "jetVerification.json").is_file()
     assert (free_jet / "log.jetVerification").is_file()
+
+
+# The full scene against the free jet (the issue's check of the default mesh): the same
+# nozzle, model and numerics, so from the exit to 0.8 m, where the sprayed wall at 1.2 m
+# has not yet turned the jet (its stagnation region reaches ~1-2 half-widths, 0.1-0.25 m,
+# in front of the wall), the full scene's centreline must follow the verified wedge's:
+# within 10 % of the exit centre velocity (the issue's bound) at the default level of
+# the coupled scene, and a mesh as coarse as the former quick one must miss it.
+CENTRELINE_END = 0.8  # [m]
+CENTRELINE_BOUND = 0.10  # of U_exit
+
+
+def centreline_difference(full_scene, free_jet) -> float:
+    """max |U_full(x) - U_wedge(x)| over 0 <= x <= 0.8 m, over the wedge's U_exit."""
+    full, wedge = air_metrics(full_scene), air_metrics(free_jet)
+    x = np.linspace(0.0, CENTRELINE_END, 161)
+    u_full = np.interp(x, full.centreline["x"], full.centreline["speed"])
+    u_wedge = np.interp(x, wedge.centreline["x"], wedge.centreline["speed"])
+    return float(np.abs(u_full - u_wedge).max() / wedge.exit_centre_velocity)
+
+
+@pytest.fixture(scope="module")
+def full_scene(tmp_path_factory):
+    """cases/nozzleAir at each level of interest, steady, serial."""
+    default = load_parameters(CASES / "shotcrete").word("mesh/level")
+    runs = {}
+    for level in sorted({default, "quick"}):
+        case = copy_case(CASES / "nozzleAir", tmp_path_factory.mktemp(f"full-{level}"))
+        set_parameters(case, {"mesh/level": level})
+        run(["./Allrun"], case, timeout=3600)
+        runs[level] = case
+    return default, runs
+
+
+def test_default_full_scene_follows_the_free_jet(free_jet, full_scene) -> None:
+    default, runs = full_scene
+    assert centreline_difference(runs[default], free_jet) <= CENTRELINE_BOUND
+
+
+def test_quick_full_scene_misses_the_free_jet(free_jet, full_scene) -> None:
+    """The quick level (16 cells around, ~3 across the half-velocity radius) ends the
+    potential core early: the check above fails on it (measured 18 % of U_exit)."""
+    _, runs = full_scene
+    assert centreline_difference(runs["quick"], free_jet) > CENTRELINE_BOUND
