@@ -477,6 +477,17 @@ def patch_flows(
     return [PatchFlow(patch, inflow, outflow) for patch, (inflow, outflow) in sums.items()]
 
 
+def patch_names(case_dir: str | Path) -> list[str]:
+    """The boundary patches of a run's mesh (reconstructed, else processor0's); [] if none."""
+    from foamlib import FoamFile
+
+    for root in (Path(case_dir), Path(case_dir) / "processor0"):
+        boundary = root / "constant" / "polyMesh" / "boundary"
+        if boundary.is_file():
+            return [str(name) for name, _ in FoamFile(boundary)[None]]
+    return []
+
+
 def patch_area(case_dir: str | Path, patch: str) -> float:
     """Meshed area of a patch, sum of |S_f| over its faces (``constant/polyMesh``) [m2].
 

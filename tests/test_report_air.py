@@ -202,3 +202,19 @@ def test_air_mass_flow_on_a_known_void_fraction(tmp_path) -> None:
     assert air["air_storage_rate"] is None
     mean_inlet = (1 + ALPHA_LOW) / 2
     assert air["mass_imbalance"] == pytest.approx(1 - ALPHA_ATMOSPHERE / mean_inlet, rel=1e-9)
+
+
+def test_mesh_without_an_inlet_skips_the_air_section(tmp_path) -> None:
+    """A run whose mesh has no `inlet` patch (not a nozzle scene) gets no air section, with
+    the reason, instead of a failed report."""
+    case = box_duct(tmp_path / "box")
+    for name in ("system/blockMeshDict", "0/U", "0/p"):
+        path = case / name
+        path.write_text(path.read_text().replace("inlet {", "entry {"))
+    run(["blockMesh"], case)
+    run(["simpleFoam"], case)
+    proc = run_cli("report", str(case))
+    assert proc.returncode == 0, proc.stderr
+    metrics = json.loads((case / "report" / "metrics.json").read_text())
+    assert "air" not in metrics["sections"]
+    assert "no inlet patch" in metrics["skipped"]["air"]

@@ -36,6 +36,11 @@ def air_section(run: RunData, out: Path) -> Section:
         raise SkipSection(f"the air module postprocessing.air is not available ({exc})") from exc
     if not air.solution_times(run.path):
         raise SkipSection(f"no OpenFOAM solution: no time directory after 0 with U in {run.path}")
+    if "inlet" not in air.patch_names(run.path):
+        raise SkipSection(
+            f"the mesh of {run.path} has no inlet patch: the air metrics (exit, inlet and "
+            "entrained flows, near-wall zone) are those of the nozzle scenes"
+        )
     try:
         metrics = air.air_metrics(run.path)
     except (ParameterError, RunDirectoryError, FileNotFoundError) as exc:
