@@ -1,6 +1,7 @@
 """The air supply of a coupled run: the inlet holds alpha U, whatever solids enter with it.
 
-cases/shotcrete at its quick level through its Allrun (cfdDemFoam + LIGGGHTS), with a
+cases/shotcrete at the quick level (the inlet condition acts face by face, whatever the
+mesh; quick keeps the test at ~1 min) through its Allrun (cfdDemFoam + LIGGGHTS), with a
 dense particle inlet: twice SPEC's mass rate (9.5 kg/s) inserted at a solid fraction
 of 0.5, so the void fraction at the inlet faces falls to ~0.7 within 8 ms. SPEC
 section 2: the compressor fixes the air supply, so the inlet's superficial velocity
@@ -48,7 +49,13 @@ def coupled(request, tmp_path_factory):
     end = END_TIME if request.param == "twoWay" else END_TIME / 2
     set_parameters(
         case,
-        {"run/endTime": end, "run/writeInterval": end / 2, "cfdDem/mode": request.param, **DENSE},
+        {
+            "mesh/level": "quick",
+            "run/endTime": end,
+            "run/writeInterval": end / 2,
+            "cfdDem/mode": request.param,
+            **DENSE,
+        },
     )
     run(["./Allrun"], case, timeout=1800)
     return request.param, case

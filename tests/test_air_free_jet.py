@@ -38,7 +38,7 @@ from postprocessing.jet_verification import EXPERIMENTS, jet_verification
 @pytest.fixture(scope="module")
 def free_jet(tmp_path_factory):
     case = copy_case(CASES / "freeJet", tmp_path_factory.mktemp("freeJet"))
-    run(["./Allrun"], case)
+    run(["./Allrun"], case, timeout=3600)  # ~400 s CPU; a loaded machine triples it
     return case
 
 

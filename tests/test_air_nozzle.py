@@ -21,7 +21,7 @@ through the case's own Allrun. What is checked, and why the limits:
   into two x-slabs; GAMG's agglomeration and the processor-boundary order of the
   sums differ, so the fields agree to the iteration-level wobble of a steady solution
   whose residuals have stalled near 1e-3 (the probes move by ~0.3 % at the exit and
-  1-2 % near the wall). Measured: 0.11 % of the exit velocity on the centreline, 0.3 %
+  1-2 % near the wall). Measured: 0.07 % of the exit velocity on the centreline, 0.02 %
   in the entrained flow (docs/air_verification.md). Bounds: 1 % of the exit velocity
   on the centreline, 1 % in each integral mass flow.
 """
@@ -49,14 +49,14 @@ def _set(case, entries: dict[str, object]) -> None:
 @pytest.fixture(scope="module")
 def serial_case(tmp_path_factory):
     case = copy_case(CASES / "nozzleAir", tmp_path_factory.mktemp("serial"))
-    run(["./Allrun"], case)
+    run(["./Allrun"], case, timeout=3600)
     return case
 
 
 @pytest.fixture(scope="module")
 def parallel_case(tmp_path_factory):
     case = copy_case(CASES / "nozzleAir", tmp_path_factory.mktemp("np2"))
-    run(["./Allrun", "-parallel"], case)
+    run(["./Allrun", "-parallel"], case, timeout=3600)  # np 2 on 2 loaded cores: slow
     return case
 
 
@@ -104,7 +104,7 @@ def test_transient_quick(case_copy) -> None:
         case,
         {"cfd/mode": "transient", "cfd/transient/endTime": end, "cfd/transient/writeInterval": end},
     )
-    run(["./Allrun"], case)
+    run(["./Allrun"], case, timeout=3600)
     assert "\nEnd\n" in (case / "log.pimpleFoam").read_text()
     metrics = air_metrics(case)
     assert float(metrics.time) == pytest.approx(end)
@@ -116,7 +116,7 @@ def test_bad_parameter_refused_before_meshing(case_copy) -> None:
     case = case_copy("nozzleAir")
     _set(case, {"air/inletTurbulenceIntensity": 4.2})  # a percentage where a fraction belongs
     with pytest.raises(AssertionError) as failure:
-        run(["./Allrun"], case)
+        run(["./Allrun"], case, timeout=3600)
     assert "air/inletTurbulenceIntensity = 4.2 must be <= 0.5" in str(failure.value)
     assert not (case / "constant/polyMesh").exists()
     assert not (case / "log.mesh").exists()

@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 import pyvista as pv
 from casesetup import load_parameters
-from conftest import CASES, ROOT, copy_case, run
+from conftest import CASES, ROOT, copy_case, run, set_parameters
 from foamlib import FoamFile
 
 from mesh import build_mesh, nozzle_geometry, read_spec
@@ -53,14 +53,16 @@ def meshed(tmp_path_factory) -> dict[tuple[str, str], Path]:
     """Every scene at quick and coarse, each in its own copy of cases/shotcrete.
 
     The full quick mesh is made the way an Allrun does it: ``runApplication -l mesh
-    python -m mesh .``; the others through the Python API.
+    python -m mesh .`` on the case's parameters (with mesh/level quick; the case's
+    default is coarse); the others through the Python API.
     """
     cases = {}
     root = tmp_path_factory.mktemp("meshes")
     for scene in EXPECTED_PATCHES:
         for level in LEVELS:
             case = copy_case(CASES / "shotcrete", root, f"{scene}-{level}")
-            if (scene, level) == ("full", "quick"):  # the case's own defaults
+            if (scene, level) == ("full", "quick"):  # the case's own parameters
+                set_parameters(case, {"mesh/level": "quick"})
                 runner = (
                     f"source {ROOT}/scripts/RunFunctions && runApplication -l mesh python -m mesh ."
                 )
