@@ -15,6 +15,8 @@ from pathlib import Path
 from conftest import run
 from test_report_synthetic import html_references, run_cli
 
+from postprocessing.sections import SECTIONS
+
 
 def report_of_real_run(case: Path, sections: list[str]) -> dict:
     """Run the case's Allrun, then the report; check every expected section and file."""
@@ -39,6 +41,7 @@ def test_report_of_a_real_air_run(case_copy) -> None:
     text = re.sub(r"iterations\s+\d+;", "iterations      100;", params.read_text(), count=1)
     params.write_text(text)
     metrics = report_of_real_run(case, ["air"])
-    assert set(metrics["skipped"]) == {"particles", "collisions", "rebound", "deposit"}
+    # an air-only run: every section but the air's says why it cannot be computed
+    assert set(metrics["skipped"]) == {name for name, _ in SECTIONS} - {"air"}
     air = metrics["air"]
     assert air["max_mach"] > 0 and air["exit_centre_velocity"] > 0
