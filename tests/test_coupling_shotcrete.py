@@ -39,7 +39,10 @@ def runs(tmp_path_factory):
     out = {}
     for mode in ("serial", "parallel"):
         case = copy_case(CASES / "shotcrete", tmp_path_factory.mktemp(mode))
-        set_parameters(case, {"run/endTime": END_TIME, "run/writeInterval": 0.0025})
+        # the quick mesh: the coupling's bookkeeping does not depend on the jet's resolution
+        set_parameters(
+            case, {"mesh/level": "quick", "run/endTime": END_TIME, "run/writeInterval": 0.0025}
+        )
         run(["./Allrun"] if mode == "serial" else ["./Allrun", "-parallel"], case, timeout=1800)
         out[mode] = case
     return out

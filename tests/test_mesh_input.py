@@ -46,7 +46,8 @@ BAD_INPUT = {
         "nozzle",
         "mesh/circumferentialCells = 6 must be >= 8",
     ),
-    "zero level factor": ("mesh/levelFactors/quick", 0, "full", "quick = 0 must be > 0"),
+    # the factor of the case's level (cases/shotcrete: coarse)
+    "zero level factor": ("mesh/levelFactors/coarse", 0, "full", "coarse = 0 must be > 0"),
     "zero wall thickness": (
         "geometry/wallThickness",
         0,
@@ -178,6 +179,7 @@ def test_refused_and_failed_runs_keep_the_existing_mesh(tmp_path: Path) -> None:
 
 def test_switching_scene_removes_stale_walls(tmp_path: Path) -> None:
     case = copy_case(CASES / "shotcrete", tmp_path)
+    set_parameter(case, "mesh/level", "quick")  # the walls, not the cells, are checked
     build_mesh(case, scene="full")
     assert (case / "constant/geometry/sprayedWall.stl").is_file()
     build_mesh(case, scene="nozzle")
