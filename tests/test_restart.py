@@ -2,10 +2,12 @@
 
 The scene is cases/shotcrete made tiny (a 30 mm nozzle 35 mm long, the sprayed wall
 40 mm from the exit, 3-7 mm aggregate at 2 kg/s, 20 m/s air; ~3300 cells): in 20 ms
-the aggregate enters, collides in the nozzle, bonds (the bonding zone covers the whole
-domain) and reaches the wall, so every kind of state a checkpoint must carry is there:
-open contacts and their event state, intact bonds, the insertion's state and random
-streams, the coupling data of fix cfd/inprocess, the air, the write times.
+the aggregate enters, collides in the nozzle, links by its paste (the bonding zone
+covers the whole domain) and reaches the wall, so every kind of state a checkpoint must
+carry is there: open contacts and their event state, paste links and coat contacts, the
+insertion's state and random streams, the coupling data of fix cfd/inprocess, the
+smoothing's initial guesses, the air with its old time levels and cached gradients,
+the write times.
 
 One uninterrupted run is the reference. A second run of the same case is
 
@@ -20,7 +22,7 @@ One uninterrupted run is the reference. A second run of the same case is
 Every write time is a checkpoint of the uninterrupted run too (it writes the same
 LIGGGHTS restart file there, which moves particles between ranks and rebuilds the
 neighbour lists), so the resumed run continues exactly: the same particles, inserted
-mass, intact bonds, events of every kind, write times, and air fields equal to
+mass, paste links (nBonds), events of every kind, write times, and air fields equal to
 round-off (ROUND_OFF of the field's largest value; a granular jet amplifies any
 difference, so a lost bit of state would show as an O(1) difference of the air at 20
 ms). The ledger lists the three attempts; the mass balance has each output time once.
@@ -61,9 +63,8 @@ TINY = {
     "geometry/domainBehindExit": 0.015,
     "geometry/domainHalfWidth": 0.05,
     "geometry/wallDistance": 0.04,
-    "mesh/jetCoreLength": 0.03,
+    "mesh/level": "quick",
     "mesh/jetCoreSlope": 0.1,
-    "mesh/transitionLength": 0.03,
     "particles/diameters": [0.003, 0.004, 0.005, 0.006, 0.007],
     "particles/massRate": 2.0,
     "cfdDem/smoothingLength": 0.014,
@@ -209,7 +210,10 @@ def test_same_counts_as_the_uninterrupted_run(runs) -> None:
     assert got["insertedMass"] == ref["insertedMass"]
     assert got["bonds"] == ref["bonds"] > 0
     assert got["events"] == ref["events"]
-    assert ref["events"]["bondFormed"] > 0 and ref["events"]["particleParticle"] > 0
+    # every kind of contact state was open at the checkpoints: particle pairs, walls, coats
+    for kind in ("particleParticle", "particleNozzleWall", "particleSprayedWall"):
+        assert ref["events"][kind] > 0, kind
+    assert ref["events"]["coatOnlyParticleParticle"] > 0
     assert got["balanceTimes"] == ref["balanceTimes"], "each output time once, in order"
 
 

@@ -1,12 +1,16 @@
 // Checkpoints and the resume from one (demCheckpoint.H). A resumed run's
 // first step continues the one before the checkpoint:
+// - the smoothing model's initial guesses (read by demCheckpoint);
 // - its void fraction and the one before (the old time levels of
 //   d(alpha)/dt; the exchange in createCoupling.H computed the next one);
-// - the boundary values of the turbulence fields as they were written: the
-//   model's construction bounds k and epsilon and so re-evaluates their
-//   inletOutlet patches before those know the flux (OpenFOAM keeps no
-//   valueFraction in the files), and nut follows from them.
-demCheckpoint checkpoint(runTime, *dem, couplingProperties);
+// - the turbulence fields exactly as they were written, cells and patches:
+//   the model's construction may re-evaluate patches (the inletOutlet ones
+//   before they know the flux: OpenFOAM keeps no valueFraction in the
+//   files), and nut follows from k and epsilon;
+// - the cached gradients.
+// (The old time levels of the backward scheme come with the fields: reading
+// U_0 gives U an old and an old-old level.)
+demCheckpoint checkpoint(runTime, *dem, coupling.smoothing(), couplingProperties);
 if (checkpoint.resumed())
 {
     const volScalarField resumedVoidFraction
@@ -31,7 +35,7 @@ if (checkpoint.resumed())
       : resumedVoidFraction
     );
 
-    for (const word& name : {"k", "epsilon", "omega", "nuTilda", "nut"})
+    for (const word& name : wordList{"k", "epsilon", "omega", "nuTilda", "nut"})
     {
         IOobject io
         (
@@ -44,11 +48,21 @@ if (checkpoint.resumed())
         )
         {
             volScalarField& field = mesh.lookupObjectRef<volScalarField>(name);
-            const volScalarField written(io, mesh);
-            forAll(field.boundaryField(), patchi)
-            {
-                field.boundaryFieldRef()[patchi] == written.boundaryField()[patchi];
-            }
+            field == volScalarField(io, mesh);
         }
+    }
+
+    // The cached gradients (fvSolution cache) as the run held them: computed
+    // from the fields as written. The first matrix of U updates the inlet's
+    // values (superficialVelocityInlet, from the new void fraction) without
+    // making the cached grad(U) out of date, so the run goes on with the
+    // gradient of the values before; one computed only then would differ.
+    if (mesh.cache("grad(U)"))
+    {
+        fvc::grad(U);
+    }
+    if (mesh.cache("grad(p)"))
+    {
+        fvc::grad(p);
     }
 }

@@ -165,6 +165,9 @@ public:
 
     couplingMode mode() const { return mode_; }
 
+    //- The smoothing model (its state goes into checkpoints)
+    smoothingModel& smoothing() { return smoothingModel_.ref(); }
+
     //- Whether the air feels the particles
     bool twoWay() const { return mode_ == couplingMode::twoWay; }
 

@@ -5,6 +5,7 @@
 
 #include "demCheckpoint.H"
 #include "IOdictionary.H"
+#include "IOList.H"
 #include "OSspecific.H"
 #include "Pstream.H"
 #include "Tuple2.H"
@@ -13,6 +14,14 @@
 #include <signal.h>
 
 #include <cstdlib>
+
+namespace Foam
+{
+    defineTemplateTypeNameAndDebugWithName
+    (
+        IOList<scalarField>, "scalarFieldList", 0
+    );
+}
 
 namespace
 {
@@ -26,6 +35,7 @@ extern "C" void requestStop(int signum)
 }
 
 const Foam::word stateName("couplingState");
+const Foam::word smoothingStateName("smoothingState");
 
 // OpenFOAM counts write times from the start time of each run (Time.C,
 // operator++ and adjustDeltaT). A pointer to the protected members, formed
@@ -39,11 +49,16 @@ struct timeAccess : public Foam::Time
     }
 };
 
-Foam::IOobject stateObject(const Foam::Time& runTime, Foam::IOobject::readOption r)
+Foam::IOobject stateObject
+(
+    const Foam::Time& runTime,
+    Foam::IOobject::readOption r,
+    const Foam::word& name = stateName
+)
 {
     return Foam::IOobject
     (
-        stateName, runTime.timeName(), "uniform", runTime, r, Foam::IOobject::NO_WRITE, false
+        name, runTime.timeName(), "uniform", runTime, r, Foam::IOobject::NO_WRITE, false
     );
 }
 
@@ -123,11 +138,13 @@ Foam::demCheckpoint::demCheckpoint
 (
     Time& runTime,
     shotcrete::liggghtsEngine& dem,
+    smoothingModel& smoothing,
     const dictionary& couplingProperties
 )
 :
     runTime_(runTime),
     dem_(dem),
+    smoothing_(smoothing),
     restartDir_(runTime.globalPath()/"DEM"/"restart"),
     endTime_(runTime.endTime().value()),
     wallClockInterval_
@@ -173,6 +190,17 @@ Foam::demCheckpoint::demCheckpoint
                 << " at step " << state.get<scalar>("demStep") << exit(FatalIOError);
         }
         dem.setTime(state.get<scalar>("demTime"));
+        const wordList keys(state.get<wordList>("smoothingKeys"));
+        const IOList<scalarField> values
+        (
+            stateObject(runTime, IOobject::MUST_READ, smoothingStateName)
+        );
+        HashTable<scalarField> smoothingState;
+        forAll(keys, i)
+        {
+            smoothingState.set(keys[i], values[i]);
+        }
+        smoothing_.setState(smoothingState);
         Info<< "Resuming from the checkpoint at t = " << runTime.timeName()
             << " s (DEM step " << dem.step() << ", " << dem.nGlobal()
             << " particles)" << nl << endl;
@@ -273,6 +301,23 @@ void Foam::demCheckpoint::write(const scalar courantNumber, const label demSteps
     label synchronise = 0;
     reduce(synchronise, sumOp<label>());
 
+    // The smoothing model's state, exact (binary; its keys in the state)
+    const HashTable<scalarField> smoothingState(smoothing_.state());
+    const wordList smoothingKeys(smoothingState.sortedToc());
+    IOList<scalarField> smoothingValues
+    (
+        stateObject(runTime_, IOobject::NO_READ, smoothingStateName),
+        smoothingKeys.size()
+    );
+    forAll(smoothingKeys, i)
+    {
+        smoothingValues[i] = smoothingState[smoothingKeys[i]];
+    }
+    smoothingValues.writeObject
+    (
+        IOstream::BINARY, IOstream::currentVersion, IOstream::UNCOMPRESSED, true
+    );
+
     // Exact doubles: the resumed run continues with these values, not their
     // writePrecision-digit prints (uniform/time again, with its deltaT).
     const unsigned int precision = IOstream::defaultPrecision(17);
@@ -287,6 +332,7 @@ void Foam::demCheckpoint::write(const scalar courantNumber, const label demSteps
     state.add("demSteps", demSteps);
     state.add("writeOrigin", writeOrigin_);
     state.add("nProcs", Pstream::nProcs());
+    state.add("smoothingKeys", smoothingKeys);
     state.add("complete", word("yes"));
     state.regIOobject::writeObject
     (

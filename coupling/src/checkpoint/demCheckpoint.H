@@ -25,10 +25,13 @@ Description
          history, the events fix's file positions, insertion state and random
          streams, the cfd/inprocess coupling data), written as .part and
          renamed;
-      3. <T>/uniform/couplingState (on every rank), written last: it names the
+      3. <T>/uniform/smoothingState (on every rank, binary): the smoothing
+         model's state (the initial guesses of its solves, on which the
+         spread fields depend to the solver tolerance), its keys in 4.;
+      4. <T>/uniform/couplingState (on every rank), written last: it names the
          DEM restart and holds what the air equations need from the step
          before T (its Courant number) and the origin of the write times.
-    Only a time with all three is a checkpoint; a run killed in between
+    Only a time with all four is a checkpoint; a run killed in between
     resumes from the one before. The newest "kept" DEM restarts are kept
     (older time directories stay as results).
 
@@ -64,6 +67,7 @@ SourceFiles
 #include "Time.H"
 #include "dictionary.H"
 #include "liggghtsEngine.H"
+#include "smoothingModel.H"
 
 #include <string>
 #include <utility>
@@ -76,6 +80,7 @@ class demCheckpoint
 {
     Time& runTime_;
     shotcrete::liggghtsEngine& dem_;
+    smoothingModel& smoothing_;
     const fileName restartDir_;
     const scalar endTime_;
     const scalar wallClockInterval_;
@@ -121,11 +126,13 @@ public:
     //  status it aborts MPI). LIGGGHTS must be gone already.
     [[noreturn]] static void exitStopped();
 
-    //- Install the SIGTERM/SIGUSR1 handlers
+    //- Install the SIGTERM/SIGUSR1 handlers; a resumed run reads the
+    //  smoothing model's state of the checkpoint
     demCheckpoint
     (
         Time& runTime,
         shotcrete::liggghtsEngine& dem,
+        smoothingModel& smoothing,
         const dictionary& couplingProperties
     );
 

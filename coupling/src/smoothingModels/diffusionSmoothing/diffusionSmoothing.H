@@ -108,6 +108,14 @@ public:
     virtual scalar length() const { return L_.value(); }
     virtual label smooth(volScalarField& field);
     virtual label smooth(volVectorField& field);
+
+    //- The last results (initial guesses of the next solves): the
+    //  converged fields depend on them to the solver tolerance
+    virtual HashTable<scalarField> state() const { return lastResult_; }
+    virtual void setState(const HashTable<scalarField>& state)
+    {
+        lastResult_ = state;
+    }
 };
 
 } // End namespace smoothingModels

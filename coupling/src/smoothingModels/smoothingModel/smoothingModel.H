@@ -36,6 +36,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "autoPtr.H"
+#include "HashTable.H"
 #include "runTimeSelectionTables.H"
 
 namespace Foam
@@ -78,6 +79,12 @@ public:
     //  (models may keep state between calls, e.g. initial guesses)
     virtual label smooth(volScalarField& field) = 0;
     virtual label smooth(volVectorField& field) = 0;
+
+    //- The state kept between calls (e.g. the initial guesses of iterative
+    //  solves), for a run resumed from a checkpoint to continue exactly;
+    //  none by default
+    virtual HashTable<scalarField> state() const { return {}; }
+    virtual void setState(const HashTable<scalarField>& state) {}
 };
 
 } // End namespace Foam
