@@ -139,3 +139,52 @@ def test_stiff_drag_semi_implicit_bounded_explicit_refused(case_copy, scheme: st
     assert np.all(np.isfinite(v))
     assert v.min() >= 0 and v.max() <= u0 * (1 + 1e-9)
     assert v[-5:].min() > 0.999 * u0
+
+
+def test_coupling_interval_lands_on_write_times(case_copy) -> None:
+    """The CFD step is always a whole number of DEM steps, write times included.
+
+    The adjustable step grows to maxDeltaT = 7 DEM steps, which does not divide the
+    write interval (100 DEM steps): the interval before each write time is shortened in
+    whole DEM steps, so that LIGGGHTS's clock equals the air's at every step and every
+    write time is reached exactly. (OpenFOAM's own adjustment to the write times used to
+    shorten the CFD step after the DEM steps were chosen: 1990 DEM steps in 5 ms.)
+    """
+    dt_dem = 1e-4
+    case = column(
+        case_copy,
+        **{
+            "dem/timeStep": dt_dem,
+            "cfdDem/deltaT": dt_dem,
+            "cfdDem/adjustTimeStep": True,
+            "cfdDem/maxDeltaT": 7 * dt_dem,
+            "cfdDem/endTime": 0.05,
+            "cfdDem/writeInterval": 0.01,
+        },
+    )
+    run(["./Allrun"], case)
+    log = np.loadtxt(case / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat", ndmin=2)
+    names = (case / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat").open().readline()
+    col = {name: k for k, name in enumerate(names.lstrip("#").split())}
+    delta_t, n_dem = log[:, col["deltaT"]], log[:, col["nDemSteps"]]
+    assert np.max(np.abs(delta_t - n_dem * dt_dem)) < 1e-15
+    assert n_dem.max() == 7
+    assert n_dem.sum() == 500, "DEM steps in 0.05 s"
+    assert log[-1, 0] == pytest.approx(0.05, abs=1e-15)
+    written = sorted(float(p.name) for p in case.iterdir() if p.name[0].isdigit() and p.is_dir())
+    assert written == pytest.approx([0.0, 0.01, 0.02, 0.03, 0.04, 0.05], abs=1e-15)
+    rows = [line.split() for line in (case / "log.liggghts").read_text().splitlines()]
+    assert ["500"] in [row[:1] for row in rows], "LIGGGHTS reached step 500 = 0.05 s"
+
+
+def test_write_interval_off_the_dem_steps_refused(case_copy) -> None:
+    case = column(
+        case_copy,
+        **{
+            "cfdDem/adjustTimeStep": True,
+            "cfdDem/endTime": 0.05,
+            "cfdDem/writeInterval": 0.01005,
+        },
+    )
+    with pytest.raises(AssertionError, match="is not a whole multiple of the DEM time step"):
+        run(["./Allrun"], case)
