@@ -19,12 +19,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from runcontrol.ledger import revision
 
 from postprocessing.atomic import write_atomically
 from postprocessing.html import write_index
 from postprocessing.reference import PAPER
 from postprocessing.rundata import ReportOptions, RunData
-from postprocessing.runinfo import source_revision
 from postprocessing.runstatus import RunStatus, run_status
 from postprocessing.sections import SECTIONS, Section, SkipSection, run_section
 
@@ -172,7 +172,7 @@ def _metrics(
         "format": REPORT_FORMAT,
         "version": REPORT_VERSION,
         "generated": datetime.now(UTC).isoformat(timespec="seconds"),
-        "generator": {"revision": source_revision()},
+        "generator": {"revision": revision()},
         "status": {"complete": status.complete, "reasons": status.reasons},
         "provenance": _provenance(status),
         "attempts": [{key: a.get(key) for key in ATTEMPT_KEYS} for a in status.attempts],

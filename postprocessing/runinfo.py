@@ -10,7 +10,6 @@ procs`` after each run.
 from __future__ import annotations
 
 import re
-import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -147,19 +146,3 @@ def run_info(case_dir: Path) -> RunInfo:
         n_procs=max(procs) if procs else None,
         wall_time=float(sum(times)) if times else None,
     )
-
-
-def source_revision() -> str | None:
-    """Git revision of the post-processing's own source tree (``+dirty`` if modified)."""
-    root = Path(__file__).resolve().parents[1]
-    try:
-        rev = subprocess.run(
-            ["git", "-C", str(root), "describe", "--always", "--dirty=+dirty", "--abbrev=12"],
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=True,
-        )
-    except (OSError, subprocess.SubprocessError):
-        return None
-    return rev.stdout.strip() or None
