@@ -9,6 +9,7 @@ distance and against pressure, total / mortar / aggregate, seed 000's values bes
 comparison only) are written to the runs directory, and a Markdown table to stdout.
 
     python scripts/seed000_sweep.py [--level quick|full] [--seeds N] [--runs DIR] [--force]
+        [--sweep both|distance|pressure]
 
 With ``--seeds N`` each point runs N times with different random seeds of the segments
 (``shooting/randomSeed``); the table and the plot give the mean and its standard error
@@ -58,10 +59,16 @@ GENERATED = (
 )
 
 
-def points() -> list[tuple[float, float]]:
-    """(distance, pressure) of the two sweeps, each once."""
-    out = [(d, REFERENCE_PRESSURE) for d in DISTANCES]
-    out += [(REFERENCE_DISTANCE, p) for p in PRESSURES if p != REFERENCE_PRESSURE]
+def points(sweeps: str = "both") -> list[tuple[float, float]]:
+    """(distance, pressure) of the two sweeps (or of one: ``distance``, ``pressure``),
+    each point once."""
+    out = [(d, REFERENCE_PRESSURE) for d in DISTANCES] if sweeps != "pressure" else []
+    if sweeps != "distance":
+        out += [
+            (REFERENCE_DISTANCE, p)
+            for p in PRESSURES
+            if p != REFERENCE_PRESSURE or sweeps == "pressure"
+        ]
     return out
 
 
@@ -137,7 +144,9 @@ def combine(runs: list[dict]) -> dict:
     out = {k: runs[0][k] for k in ("distance", "pressure", "velocity")}
     out["seeds"] = n
     for key in ("thickness", "aggregateFraction", "wallTime", "cpuTime"):
-        out[key] = float(np.mean([r[key] for r in runs]))
+        # aggregateFraction is None for a run without deposit
+        values = [r[key] for r in runs if r[key] is not None]
+        out[key] = float(np.mean(values)) if values else None
     out["loadBefore"] = min(r["loadBefore"] for r in runs)
     out["loadAfter"] = max(r["loadAfter"] for r in runs)
     out["rebound"], out["reboundError"] = {}, {}
@@ -151,6 +160,10 @@ def combine(runs: list[dict]) -> dict:
     return out
 
 
+def _fraction(value: float | None) -> str:
+    return "no deposit" if value is None else f"{value:.3f}"
+
+
 def table(points_: list[dict]) -> str:
     lines = [
         "| distance [m] | pressure [MPa] | v [m/s] | rebound total | mortar | aggregate | "
@@ -162,7 +175,7 @@ def table(points_: list[dict]) -> str:
         cells = " | ".join(f"{reb[k]:.3f} +/- {err[k]:.3f}" for k in KINDS)
         lines.append(
             f"| {p['distance']:g} | {p['pressure'] * 1e-6:g} | {p['velocity']:.3g} | {cells} | "
-            f"{p['thickness'] * 1e3:.1f} | {p['aggregateFraction']:.3f} | "
+            f"{p['thickness'] * 1e3:.1f} | {_fraction(p['aggregateFraction'])} | "
             f"{p['wallTime']:.0f} | {p['cpuTime']:.0f} | "
             f"{p['loadBefore']:.1f}-{p['loadAfter']:.1f} |"
         )
@@ -175,13 +188,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", type=int, default=1)
     parser.add_argument("--runs", type=Path)
     parser.add_argument("--force", action="store_true")
+    parser.add_argument("--sweep", choices=("both", "distance", "pressure"), default="both")
     args = parser.parse_args(argv)
     runs = (args.runs or CASE / "sweeps" / args.level).resolve()
     runs.mkdir(parents=True, exist_ok=True)
     base_seed = int(load_parameters(CASE).scalar("shooting/randomSeed"))
     combined = []
     every_run = []
-    for distance, pressure in points():
+    for distance, pressure in points(args.sweep):
         rows = []
         for k in range(args.seeds):
             directory = runs / f"{name(distance, pressure)}_s{k}"
