@@ -11,11 +11,10 @@ follow under their own names.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
+from casesetup.atomic import write_atomic
 from casesetup.dem_derived import derived_variables
 from casesetup.errors import ParameterError
 from casesetup.parameters import CaseParameters, Value
@@ -58,19 +57,6 @@ def _lines_for(name: str, value: Value) -> Iterable[str]:
             for suffix, v in zip(suffixes, items, strict=True):
                 yield f"variable {name}_{suffix} equal {v!r}"
         # Lists of words or nested lists are for Python-side tools only.
-
-
-def write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` so that a killed run never leaves a partial file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def write_variables(params: CaseParameters, path: Path) -> None:

@@ -235,7 +235,7 @@ def report(params: CaseParameters, case: Path) -> SlumpResult:
     Reads ``DEM/post/slumpFilled.dump`` (the struck-off cone before lifting) and
     ``DEM/post/slumpFinal.dump`` (the end of the flow).
     """
-    from casesetup.liggghts_variables import write_atomic
+    from casesetup.atomic import write_atomic
 
     post = case / "DEM" / "post"
     filled = read_dump(post / "slumpFilled.dump")
