@@ -9,10 +9,9 @@ from pathlib import Path
 
 import pytest
 from casesetup import set_parameters as set_parameters  # the tests' import point
-
-ROOT = Path(__file__).resolve().parents[1]
-CASES = ROOT / "cases"
-TEST_CASES = ROOT / "tests" / "cases"
+from support import CASES as CASES
+from support import ROOT as ROOT
+from support import TEST_CASES as TEST_CASES
 
 
 def _require_env() -> None:

@@ -14,7 +14,6 @@ Allrun calls first. The good cases pass the same check (``test_good_cases_pass``
 
 from __future__ import annotations
 
-import hashlib
 import os
 import re
 import subprocess
@@ -24,6 +23,7 @@ from pathlib import Path
 
 import pytest
 from conftest import CASES, copy_case, set_parameters
+from support import case_files
 
 NAN, INF = float("nan"), float("inf")
 
@@ -176,20 +176,6 @@ TABLE = [
 ]  # fmt: skip
 
 
-def snapshot(case: Path) -> dict[str, tuple[int, str]]:
-    """Every file of the case: size and content hash."""
-    out = {}
-    for path in sorted(case.rglob("*")):
-        if path.is_file():
-            out[str(path.relative_to(case))] = (
-                path.stat().st_size,
-                hashlib.sha256(path.read_bytes()).hexdigest(),
-            )
-        else:
-            out[str(path.relative_to(case))] = (-1, "dir")
-    return out
-
-
 def allrun(case: Path, *args: str) -> subprocess.CompletedProcess:
     env = dict(os.environ)
     env.pop("NP", None)
@@ -214,12 +200,12 @@ def make_bad(bad: Bad, tmp_path: Path) -> Path:
 @pytest.mark.parametrize("bad", TABLE, ids=[b.kind for b in TABLE])
 def test_bad_input_refused_before_compute(bad: Bad, tmp_path: Path) -> None:
     case = make_bad(bad, tmp_path)
-    before = snapshot(case)
+    before = case_files(case)
     proc = allrun(case, *bad.args)
     assert proc.returncode == 2, f"rc {proc.returncode}\n{proc.stdout}\n{proc.stderr}"
     assert re.search(bad.message, proc.stderr), proc.stderr
     assert "Traceback" not in proc.stderr
-    assert snapshot(case) == before, "the refused Allrun changed the case"
+    assert case_files(case) == before, "the refused Allrun changed the case"
 
 
 def test_table_has_enough_kinds() -> None:
@@ -253,7 +239,7 @@ def _make_read_only(path: Path) -> None:
 
 def test_read_only_case_refused(tmp_path: Path) -> None:
     case = copy_case(CASES / "shotcrete", tmp_path)
-    before = snapshot(case)
+    before = case_files(case)
     _make_read_only(case)
     try:
         try:
@@ -267,4 +253,4 @@ def test_read_only_case_refused(tmp_path: Path) -> None:
         case.chmod(0o755)
     assert proc.returncode == 2, proc.stderr
     assert re.search(r"case directory .* is not writable", proc.stderr), proc.stderr
-    assert snapshot(case) == before
+    assert case_files(case) == before

@@ -29,7 +29,7 @@ import pytest
 import pyvista as pv
 from casesetup import load_parameters
 from conftest import CASES, copy_case, run, set_parameters
-from test_report_synthetic import html_references, run_cli
+from support import html_references, run_cli
 
 END_TIME = 0.005  # [s]
 

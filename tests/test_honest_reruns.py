@@ -22,8 +22,7 @@ from pathlib import Path
 
 import numpy as np
 from conftest import set_parameters
-from test_bad_input import snapshot
-from test_solver_skeleton import ROUND_OFF, free_fall, read_tracks
+from support import ROUND_OFF, case_files, free_fall, read_tracks
 
 BROKEN_COMMAND = "fix broken all no/such/style\n"
 
@@ -42,12 +41,12 @@ def assert_free_fall(case: Path, g: float) -> None:
 def test_unchanged_rerun_runs_nothing(case_copy) -> None:
     case = case_copy("freeFall")
     assert allrun(case).returncode == 0
-    before = snapshot(case)
+    before = case_files(case)
     proc = allrun(case)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.count("up to date") == 3, proc.stdout
     assert "Running" not in proc.stdout
-    assert snapshot(case) == before
+    assert case_files(case) == before
 
 
 def test_changed_gravity_after_failed_run_reaches_every_step(case_copy) -> None:
@@ -73,12 +72,12 @@ def test_changed_gravity_after_run_with_results_refused(case_copy) -> None:
     case = case_copy("freeFall")
     assert allrun(case).returncode == 0
     set_parameters(case, {"dem/gravity": 1.62})
-    before = snapshot(case)
+    before = case_files(case)
     proc = allrun(case)
     assert proc.returncode == 2, proc.stdout + proc.stderr
     assert "cfdDemFoam already has results (times 0.025 0.05)" in proc.stderr
     assert "parameter dem/gravity: 9.81 -> 1.62" in proc.stderr
-    assert snapshot(case) == before, "a refused rerun changes nothing"
+    assert case_files(case) == before, "a refused rerun changes nothing"
 
     fresh = allrun(case, "-fresh")
     assert fresh.returncode == 0, fresh.stdout + fresh.stderr

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_postprocessing_formats import write_events
+from support import write_events
 
 from postprocessing.collisions import collision_metrics
 from postprocessing.events import DOCUMENTED_KINDS, find_event_files, read_events

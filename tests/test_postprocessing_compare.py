@@ -6,7 +6,7 @@ import csv
 import json
 
 import pytest
-from test_report_synthetic import html_references, run_cli, synthetic_run
+from support import html_references, run_cli, synthetic_run
 
 from postprocessing.report import build_report
 from postprocessing.rundata import ReportOptions

@@ -1,131 +1,19 @@
 """Readers of the run-output formats (docs/formats.md), on files written here in them.
 
-The writers below are the test inputs of every post-processing test: particle snapshots
-through VTK's own legacy writer, event streams as the JSON header line plus packed
-records built from the header's dtype, exactly as the format document gives them.
+The writers (tests/support.py) are the test inputs of every post-processing test: particle
+snapshots through VTK's own legacy writer, event streams as the JSON header line plus
+packed records built from the header's dtype, exactly as the format document gives them.
 """
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 import numpy as np
 import pytest
+from support import write_events, write_snapshot
 
 from postprocessing.errors import CorruptInputError, MissingInputError
-from postprocessing.events import DOCUMENTED_KINDS, find_event_files, read_events
+from postprocessing.events import find_event_files, read_events
 from postprocessing.snapshots import find_snapshots, read_snapshot
-
-# The record layout of docs/formats.md.
-RECORD = [
-    ["kind", "<u2"], ["flags", "<u2"], ["idI", "<i4"], ["idJ", "<i4"], ["time", "<f8"],
-    ["x", "<f4"], ["y", "<f4"], ["z", "<f4"], ["vx", "<f4"], ["vy", "<f4"], ["vz", "<f4"],
-    ["diameterI", "<f4"], ["value1", "<f4"], ["value2", "<f4"], ["value3", "<f4"],
-]  # fmt: skip
-DTYPE = np.dtype([(name, code) for name, code in RECORD])
-
-
-def write_snapshot(
-    post_dir: Path,
-    step: int,
-    time: float,
-    position,
-    velocity,
-    diameter,
-    ids=None,
-    n_bonds=None,
-    binary: bool = True,
-    version: int = 42,
-) -> Path:
-    """Write ``particles_<step>.vtk`` as legacy VTK POLYDATA (one vertex per particle)."""
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    from vtkmodules.vtkCommonCore import vtkPoints
-    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-    from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
-
-    position = np.asarray(position, dtype=np.float64).reshape(-1, 3)
-    n = len(position)
-    arrays = {
-        "id": np.arange(1, n + 1) if ids is None else ids,
-        "type": np.ones(n),
-        "diameter": np.broadcast_to(np.asarray(diameter, np.float32), (n,)),
-        "velocity": np.asarray(velocity, np.float32).reshape(n, 3),
-        "angularVelocity": np.zeros((n, 3)),
-        "nBonds": np.zeros(n) if n_bonds is None else n_bonds,
-    }
-    types = {"id": np.int32, "type": np.int32, "nBonds": np.int32}
-    poly = vtkPolyData()
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(position, deep=True))
-    poly.SetPoints(points)
-    vertices = vtkCellArray()
-    for i in range(n):
-        vertices.InsertNextCell(1, [i])
-    poly.SetVerts(vertices)
-    for name, values in arrays.items():
-        array = numpy_to_vtk(
-            np.ascontiguousarray(values, dtype=types.get(name, np.float32)), deep=True
-        )
-        array.SetName(name)
-        poly.GetPointData().AddArray(array)
-    for name, value, dtype in (("TIME", time, np.float64), ("STEP", step, np.int32)):
-        array = numpy_to_vtk(np.array([value], dtype=dtype), deep=True)
-        array.SetName(name)
-        poly.GetFieldData().AddArray(array)
-    post_dir.mkdir(parents=True, exist_ok=True)
-    path = post_dir / f"particles_{step:010d}.vtk"
-    writer = vtkPolyDataWriter()
-    writer.SetFileName(str(path))
-    writer.SetInputData(poly)
-    writer.SetFileVersion(version)
-    if binary:
-        writer.SetFileTypeToBinary()
-    else:
-        writer.SetFileTypeToASCII()
-    assert writer.Write() == 1
-    return path
-
-
-def event_records(rows: list[dict]) -> np.ndarray:
-    """Records of the documented dtype; missing fields are 0 (idJ -1)."""
-    records = np.zeros(len(rows), dtype=DTYPE)
-    records["idJ"] = -1
-    for i, row in enumerate(rows):
-        for key, value in row.items():
-            if key == "kind" and isinstance(value, str):
-                value = DOCUMENTED_KINDS[value]
-            records[i][key] = value
-    return records
-
-
-def write_events(
-    events_dir: Path,
-    rows: list[dict],
-    rank: int = 0,
-    n_ranks: int = 1,
-    part: bool = False,
-    kinds: dict[str, int] | None = None,
-    tail: bytes = b"",
-) -> Path:
-    """Write ``events.<rank>.bin`` (or ``.bin.part``): JSON header line + packed records."""
-    kinds = DOCUMENTED_KINDS if kinds is None else kinds
-    header = {
-        "format": "shotcrete-events",
-        "version": 1,
-        "rank": rank,
-        "nRanks": n_ranks,
-        "record": RECORD,
-        "kinds": {str(number): name for name, number in kinds.items()},
-    }
-    events_dir.mkdir(parents=True, exist_ok=True)
-    path = events_dir / f"events.{rank}.bin{'.part' if part else ''}"
-    with path.open("wb") as handle:
-        handle.write(json.dumps(header).encode() + b"\n")
-        handle.write(event_records(rows).tobytes())
-        handle.write(tail)
-    return path
-
 
 # --- snapshots ---------------------------------------------------------------------------
 

@@ -15,8 +15,7 @@ import numpy as np
 import pytest
 from conftest import run
 from foamlib import FoamFieldFile
-from test_postprocessing_formats import write_snapshot
-from test_report_air import HALF, SLOPE, U0, box_duct
+from support import HALF, SLOPE, U0, box_duct, write_snapshot
 
 from postprocessing.momentum import momentum_budget
 from postprocessing.particles import FreeJet

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_postprocessing_formats import write_events, write_snapshot
+from support import write_events, write_snapshot
 
 from postprocessing.events import DOCUMENTED_KINDS, find_event_files, read_events
 from postprocessing.rebound import (

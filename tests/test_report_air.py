@@ -12,111 +12,12 @@ from __future__ import annotations
 
 import csv
 import json
-import re
-from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import CASES, run
+from conftest import run
 from foamlib import FoamFieldFile
-from test_report_synthetic import html_references, run_cli
-
-U0 = 10.0  # inlet velocity [m/s]
-SLOPE = 0.5  # a [1/m]
-HALF = 0.05  # duct half-width [m]
-
-_HEADER = (
-    "FoamFile {{ version 2.0; format ascii; class {cls}; object {name}; }}\n"
-    '#include "$FOAM_CASE/caseParameters"\n'
-)
-_FILES = {
-    "system/controlDict": (
-        "dictionary",
-        """
-application simpleFoam; startFrom startTime; startTime 0; stopAt endTime;
-endTime $/box/iterations; deltaT 1; writeControl timeStep; writeInterval $/box/iterations;
-writeFormat ascii; writePrecision 10; runTimeModifiable false;
-""",
-    ),
-    "system/fvSchemes": (
-        "dictionary",
-        """
-ddtSchemes { default steadyState; } gradSchemes { default Gauss linear; }
-divSchemes { default none; div(phi,U) bounded Gauss linearUpwind grad(U);
-             div((nuEff*dev2(T(grad(U))))) Gauss linear; }
-laplacianSchemes { default Gauss linear corrected; } interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-""",
-    ),
-    "system/fvSolution": (
-        "dictionary",
-        """
-solvers { p { solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }
-          U { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-10; relTol 0; } }
-SIMPLE { nNonOrthogonalCorrectors 0; consistent yes; }
-relaxationFactors { equations { U 0.9; ".*" 0.9; } fields { p 1; } }
-""",
-    ),
-    # blockMesh takes a top-level "geometry" for its own: the parameters go under "case".
-    "system/blockMeshDict": (
-        "dictionary",
-        """
-x0 #eval{ -($[/case/geometry/mixingLength] + $[/case/geometry/contractionLength]
-            + $[/case/geometry/accelerationLength]) };
-x1 $/case/geometry/wallDistance; h $/case/geometry/domainHalfWidth;
-mh #eval{ -$[/case/geometry/domainHalfWidth] };
-vertices ( ($x0 $mh $mh) ($x1 $mh $mh) ($x1 $h $mh) ($x0 $h $mh)
-           ($x0 $mh $h) ($x1 $mh $h) ($x1 $h $h) ($x0 $h $h) );
-blocks ( hex (0 1 2 3 4 5 6 7) ($/case/box/cellsX $/case/box/cellsYZ $/case/box/cellsYZ)
-         simpleGrading (1 1 1) );
-boundary ( inlet { type patch; faces ((0 4 7 3)); }
-           atmosphere { type patch; faces ((1 2 6 5)); }
-           sides { type patch; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); } );
-""",
-    ),
-    "constant/transportProperties": (
-        "dictionary",
-        """
-transportModel Newtonian; nu #eval{ $[/air/viscosity] / $[/air/density] };
-""",
-    ),
-    "constant/turbulenceProperties": ("dictionary", "simulationType laminar;\n"),
-    "0/U": (
-        "volVectorField",
-        """
-dimensions [0 1 -1 0 0 0 0]; internalField uniform ($/air/inletVelocity 0 0);
-boundaryField { inlet { type fixedValue; value uniform ($/air/inletVelocity 0 0); }
-                atmosphere { type zeroGradient; } sides { type slip; } }
-""",
-    ),
-    "0/p": (
-        "volScalarField",
-        """
-dimensions [0 2 -2 0 0 0 0]; internalField uniform 0;
-boundaryField { inlet { type zeroGradient; } atmosphere { type fixedValue; value uniform 0; }
-                sides { type zeroGradient; } }
-""",
-    ),
-}
-
-
-def box_duct(root: Path) -> Path:
-    """A straight duct from the nozzle inlet plane to the wall plane, plug flow U0."""
-    (root / "system").mkdir(parents=True)
-    (root / "constant").mkdir()
-    (root / "0").mkdir()
-    params = (CASES / "shotcrete" / "caseParameters").read_text()
-    params = re.sub(r"domainHalfWidth\s+[0-9.]+;", f"domainHalfWidth {HALF};", params)
-    params = re.sub(r"inletVelocity\s+[0-9.]+;", f"inletVelocity {U0};", params)
-    # 79 cells (0.0199 m) from x = -0.37 to 1.2; 4 across, so the axis is a vertex line.
-    params += "\nbox { cellsX 79; cellsYZ 4; iterations 3; }\n"
-    (root / "caseParameters").write_text(params)
-    for name, (cls, body) in _FILES.items():
-        header = _HEADER.format(cls=cls, name=Path(name).name)
-        if name == "system/blockMeshDict":
-            header = header.replace("#include", "case { #include").rstrip() + " }\n"
-        (root / name).write_text(header + body)
-    return root
+from support import HALF, SLOPE, U0, box_duct, html_references, run_cli
 
 
 def test_known_velocity_field_gives_known_centreline(tmp_path) -> None:

@@ -13,7 +13,7 @@ import re
 from pathlib import Path
 
 from conftest import run
-from test_report_synthetic import html_references, run_cli
+from support import html_references, run_cli
 
 from postprocessing.sections import SECTIONS
 

@@ -21,8 +21,7 @@ import time
 import numpy as np
 import pytest
 from conftest import CASES, copy_case
-from test_postprocessing_formats import RECORD
-from test_report_synthetic import run_cli, synthetic_run
+from support import RECORD, run_cli, synthetic_run
 
 from postprocessing.events import find_event_files, read_events
 from postprocessing.runinfo import run_info

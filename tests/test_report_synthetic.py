@@ -11,145 +11,23 @@ input cases of the report.
 from __future__ import annotations
 
 import json
-import re
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 from conftest import CASES
-from test_postprocessing_formats import write_events, write_snapshot
+from support import (
+    CLASSES,
+    SPEEDS,
+    html_references,
+    run_cli,
+    synthetic_run,
+    write_events,
+    write_snapshot,
+)
 
 from postprocessing.report import build_report
 from postprocessing.rundata import ReportOptions
-
-CLASSES = (0.004, 0.006, 0.008, 0.010, 0.012)
-SPEEDS = (25.0, 23.0, 21.0, 20.0, 19.0)  # class speeds [m/s]
-HALF_ANGLE = np.radians(4.0)
-G = 9.81
-
-
-def synthetic_run(root: Path, wall_distance: float = 1.2, end: float = 0.3) -> Path:
-    """Write a run directory with caseParameters, snapshots every 0.02 s and events."""
-    root.mkdir(parents=True)
-    params = (CASES / "shotcrete" / "caseParameters").read_text()
-    params = re.sub(r"wallDistance\s+[0-9.]+;", f"wallDistance {wall_distance};", params)
-    (root / "caseParameters").write_text(params)
-    rng = np.random.default_rng(11)
-    n = round(5000 * end)  # 5000 particles a second leave the nozzle
-    ids = np.arange(1, n + 1)
-    t0 = np.linspace(0.0, end, n, endpoint=False)  # leave the exit x = 0 at t0
-    cls = ids % len(CLASSES)
-    d = np.array(CLASSES)[cls]
-    speed = np.array(SPEEDS)[cls]
-    theta = np.arccos(1 - rng.random(n) * (1 - np.cos(HALF_ANGLE)))
-    phi = rng.uniform(0, 2 * np.pi, n)
-    v0 = speed[:, None] * np.column_stack(
-        [np.cos(theta), np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi)]
-    )
-    t_arrive = t0 + wall_distance / v0[:, 0]
-    rebounds = (ids // len(CLASSES)) % 10 < 3  # 30 % of each class
-    back = 5.0  # speed flying back [m/s]
-
-    def state(t):
-        live = t0 <= t
-        pos = np.zeros((n, 3))
-        vel = np.zeros((n, 3))
-        tau = t - t0
-        pos[:] = v0 * tau[:, None]
-        pos[:, 1] -= 0.5 * G * tau**2
-        vel[:] = v0
-        vel[:, 1] -= G * tau
-        hit = live & (t >= t_arrive)
-        ta = t_arrive - t0
-        y_hit = v0[:, 1] * ta - 0.5 * G * ta**2
-        z_hit = v0[:, 2] * ta
-        after = t - t_arrive
-        stay = hit & ~rebounds
-        pos[stay] = np.column_stack(
-            [np.full(stay.sum(), wall_distance) - d[stay] / 2, y_hit[stay], z_hit[stay]]
-        )
-        vel[stay] = 0.0
-        fly = hit & rebounds
-        pos[fly] = np.column_stack(
-            [wall_distance - d[fly] / 2 - back * after[fly], y_hit[fly], z_hit[fly]]
-        )
-        vel[fly] = [-back, 0.0, 0.0]
-        bonds = np.where(stay, 1, 0)
-        return live, pos, vel, bonds, y_hit, z_hit
-
-    post = root / "DEM" / "post"
-    for step, t in enumerate(np.round(np.arange(0.02, end + 1e-9, 0.02), 10), start=1):
-        live, pos, vel, bonds, _, _ = state(t)
-        write_snapshot(
-            post, step * 2000, t, pos[live], vel[live], d[live], ids=ids[live], n_bonds=bonds[live]
-        )
-
-    _, _, _, _, y_hit, z_hit = state(end)
-    rows = []
-    arrived = t_arrive <= end
-    for i in np.flatnonzero(arrived):
-        common = {
-            "idI": ids[i],
-            "time": t_arrive[i],
-            "x": wall_distance,
-            "y": y_hit[i],
-            "z": z_hit[i],
-            "diameterI": d[i],
-            "vx": v0[i, 0],
-        }
-        rows.append({**common, "kind": "particleSprayedWall", "value1": v0[i, 0], "value2": 0.05})
-        rows.append({**common, "kind": "firstSprayedWallContact"})
-        rows.append({**common, "kind": "arrived"})
-        if rebounds[i]:
-            # Leaving the 0.1 m zone is the rebound; crossings at 0.1 and 0.2 m give speeds.
-            for dist in (0.1, 0.2):
-                crossing = {**common, "time": t_arrive[i] + dist / back, "vx": -back}
-                if crossing["time"] <= end:
-                    rows.append({**crossing, "kind": "reboundPlaneCrossing", "value1": dist})
-                    if dist == 0.1:
-                        rows.append({**crossing, "kind": "rebounded"})
-        else:
-            rows.append({**common, "kind": "bondFormed"})
-    # Particle-particle collisions: 5 near the wall, 20 in the jet; nozzle contacts: 30.
-    for j in range(25):
-        x = wall_distance - 0.05 if j < 5 else 0.3
-        rows.append(
-            {
-                "kind": "particleParticle",
-                "idI": j + 1,
-                "idJ": j + 2,
-                "time": 0.01 * (j + 1),
-                "x": x,
-                "value1": 1.0,
-                "value2": 2e-3,
-            }
-        )
-    for j in range(30):
-        rows.append(
-            {
-                "kind": "particleNozzleWall",
-                "idI": j + 1,
-                "time": 0.005 * j,
-                "x": -0.1,
-                "value2": 1e-3,
-            }
-        )
-    rows.sort(key=lambda r: r["time"])
-    write_events(post / "events", rows[::2], rank=0, n_ranks=2)
-    write_events(post / "events", rows[1::2], rank=1, n_ranks=2)
-    return root
-
-
-def run_cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "postprocessing", *args], capture_output=True, text=True, timeout=600
-    )
-
-
-def html_references(index: Path) -> list[str]:
-    return re.findall(r'(?:src|href)="([^"#]+)"', index.read_text())
 
 
 def test_report_of_a_synthetic_coupled_run(tmp_path) -> None:

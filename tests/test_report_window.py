@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from test_report_synthetic import run_cli, synthetic_run
+from support import run_cli, synthetic_run
 
 from postprocessing.errors import WindowError
 from postprocessing.report import build_report

@@ -9,27 +9,11 @@ a single missed or extra DEM step would be off by ~v dt = 1e-5 m.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 from casesetup import load_parameters
 from conftest import run
-
-ROUND_OFF = 1e-12  # [m], see module docstring
-
-
-def read_tracks(case: Path) -> np.ndarray:
-    return np.loadtxt(case / "postProcessing" / "particleTracks" / "0" / "tracks.dat")
-
-
-def free_fall(case: Path, t: np.ndarray, pid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    params = load_parameters(case)
-    g = np.array([0.0, -params.scalar("dem/gravity"), 0.0])
-    x0 = np.array([params.vector(f"dem/particle{int(i)}/position") for i in pid])
-    v0 = np.array([params.vector(f"dem/particle{int(i)}/velocity") for i in pid])
-    tt = t[:, None]
-    return x0 + v0 * tt + 0.5 * g * tt**2, v0 + g * tt
+from support import ROUND_OFF, free_fall, read_tracks
 
 
 @pytest.mark.parametrize("parallel", [False, True], ids=["serial", "np2"])

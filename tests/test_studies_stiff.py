@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 from conftest import CASES, copy_case
 from studies.stiff import judge
-from test_postprocessing_formats import write_snapshot
+from support import write_snapshot
 
 EXIT_SPEED = 75.0 * (0.050 / 0.038) ** 2  # the scene's nozzle exit air speed [m/s]
 
