@@ -846,7 +846,7 @@ def write_air_metrics(metrics: AirMetrics, directory: str | Path | None = None) 
     """Write ``airMetrics.json``, ``centreline.csv`` and ``exitProfile.csv``.
 
     The default directory is ``CASE/postProcessing/air/<time>/``. Each file is written
-    under a ``.part`` name and renamed when complete.
+    atomically (:mod:`postprocessing.atomic`).
     """
     out = Path(directory) if directory else Path(metrics.case) / OUTPUT_DIR / metrics.time
     files = {

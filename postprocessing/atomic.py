@@ -1,13 +1,12 @@
-"""Atomic file writes: a killed writer leaves a ``.part`` file, never a half file."""
+"""Atomic file writes of the post-processing: the project's one writer, ``casesetup.atomic``.
+
+A unique temporary beside the target, flushed to disk, renamed over it: concurrent
+writers of one path do not collide (the fixed ``<name>.part`` temporary of before did),
+and a killed writer never leaves a half file under the target's name.
+"""
 
 from __future__ import annotations
 
-from pathlib import Path
+from casesetup.atomic import write_atomic as write_atomically
 
-
-def write_atomically(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through ``path.part`` and a rename (no half files)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    partial = path.with_name(path.name + ".part")
-    partial.write_text(text)
-    partial.replace(path)
+__all__ = ["write_atomically"]

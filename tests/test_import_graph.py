@@ -27,7 +27,8 @@ import pytest
 from support import python_packages
 
 # The modules every package builds on: the case parameters and their error, the nozzle
-# geometry, the atomic writer. They import nothing of the project but each other.
+# geometry, the atomic writer (and the post-processing's name for it). They import nothing
+# of the project but each other.
 BOTTOM = frozenset(
     {
         "casesetup.errors",
@@ -35,6 +36,7 @@ BOTTOM = frozenset(
         "casesetup.atomic",
         "mesh.errors",
         "mesh.geometry",
+        "postprocessing.atomic",
     }
 )
 
