@@ -92,6 +92,16 @@ def test_every_package_module_is_installed(installed: tuple[Path, list[Path]]) -
         assert tree <= copied, f"{package.name}: not installed: {sorted(tree - copied)}"
 
 
+@pytest.mark.parametrize("package", ["runcontrol", "studies", "casesetup.shooting"])
+def test_module_help_from_the_install(installed: tuple[Path, list[Path]], package: str) -> None:
+    # The tools without a command of their own run as `python -m` from the install too.
+    venv, _ = installed
+    out = _check(
+        [str(venv / "bin" / "python"), "-m", package, "--help"], venv.parent, _clean_env(venv)
+    )
+    assert out.startswith(f"usage: python -m {package}"), out
+
+
 @pytest.mark.parametrize("command", sorted(COMMANDS))
 def test_console_script_help(installed: tuple[Path, list[Path]], command: str) -> None:
     venv, _ = installed
