@@ -11,7 +11,10 @@ Checked:
 - no cycle between packages (``mesh``, ``casesetup``, ``postprocessing``, ... as
   ``pyproject.toml`` packages them), and none between modules;
 - the bottom layer (``BOTTOM``) imports only the standard library, third-party packages
-  and other bottom modules: everything else may build on it, it builds on nothing.
+  and other bottom modules: everything else may build on it, it builds on nothing;
+- above it the packages are ordered (``LAYERS``): no module imports a higher layer's
+  module. With the bottom modules apart, this holds today without exceptions; the package
+  cycle mesh <-> casesetup is casesetup holding two layers, until issue 17 splits it.
 
 ``KNOWN_EDGES`` are edges that close a cycle today and wait for issue 17's moves; each
 must still exist (remove it once fixed), and any other cycle fails.
@@ -31,6 +34,7 @@ from support import python_packages
 # of the project but each other.
 BOTTOM = frozenset(
     {
+        "casesetup",  # its __init__ re-exports CaseParameters, ParameterError, load_parameters
         "casesetup.errors",
         "casesetup.parameters",
         "casesetup.atomic",
@@ -39,6 +43,11 @@ BOTTOM = frozenset(
         "postprocessing.atomic",
     }
 )
+
+# The layers above the bottom, lowest first: a module imports from its own layer and
+# lower ones only. casesetup's checks read the mesh spec, so casesetup (less its bottom
+# modules) sits above mesh; the run ledger is read by the report.
+LAYERS = ("mesh", "casesetup", "runcontrol", "postprocessing", "studies")
 
 # Edges that close a package cycle today, each until issue 17 moves the checks out of
 # casesetup (issue 16's files, being edited in this session): mesh builds on the case
@@ -224,3 +233,18 @@ def test_bottom_layer_imports_nothing_above_it(graph: dict[str, set[str]]) -> No
         if module in BOTTOM and targets - BOTTOM
     }
     assert not upward, f"bottom-layer modules importing higher ones: {upward}"
+
+
+def _layer(module: str) -> int:
+    return -1 if module in BOTTOM else LAYERS.index(module.split(".")[0])
+
+
+def test_layers_are_ordered(project_edges: dict[str, set[str]]) -> None:
+    assert set(LAYERS) == set(python_packages()), "every package needs its place in LAYERS"
+    upward = [
+        f"{module} -> {target}"
+        for module, targets in sorted(project_edges.items())
+        for target in sorted(targets)
+        if _layer(target) > _layer(module)
+    ]
+    assert not upward, f"imports of a higher layer ({' < '.join(LAYERS)}): {upward}"
