@@ -48,7 +48,7 @@ import numpy as np
 import pytest
 from conftest import CASES, copy_case, set_parameters
 from foamlib import FoamFieldFile
-from test_report_synthetic import run_cli
+from support import ROOT, free_fall, run_cli
 
 from postprocessing.events import find_event_files, read_events
 from postprocessing.snapshots import find_snapshots, read_snapshots
@@ -248,8 +248,6 @@ def slow_free_fall(parent: Path) -> Path:
 
 
 def assert_free_fall_resumed(case: Path, t_stop: float, times_in: Path | None = None) -> None:
-    from test_solver_skeleton import free_fall
-
     where = times_in or case
     times = sorted(float(p.name) for p in where.iterdir() if re.fullmatch(r"[0-9.e-]+", p.name))
     assert times == [0.0, 1.0, t_stop, 2.0, 3.0], "later writes on the first run's grid"
@@ -283,8 +281,6 @@ def test_batch_job_stops_on_its_warning_and_resumes(tmp_path) -> None:
     `sbatch --signal=B:USR1@300` sends) reaches the solver, which stops at a checkpoint;
     the job ends with status 75 (a SLURM job would requeue itself); the same job again
     resumes and finishes."""
-    from conftest import ROOT
-
     case = slow_free_fall(tmp_path)
     job = ("bash", str(ROOT / "scripts" / "slurm" / "coupled.sbatch"), str(case))
     status = interrupt(case, signal.SIGUSR1, lambda: simulated_time(case) >= 1.2, *job, group=False)
