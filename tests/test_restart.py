@@ -217,6 +217,31 @@ def test_same_counts_as_the_uninterrupted_run(runs) -> None:
     assert got["balanceTimes"] == ref["balanceTimes"], "each output time once, in order"
 
 
+def test_same_snapshots(runs) -> None:
+    """Every snapshot holds the same particles in the same state. The paste links
+    (nBonds) of the snapshots at the steps a run resumed from (10 and 15 ms) are counted
+    again by the resumed attempt's set-up pass, which sees the full-step velocities
+    where the running pass saw the half-step ones (the film's link test depends on the
+    approach speed): there they may differ, the next snapshots agree again."""
+    post = "DEM/post"
+    ref = read_snapshots(find_snapshots(runs["reference"] / post)[0], progress=False)
+    got = read_snapshots(find_snapshots(runs["case"] / post)[0], progress=False)
+    assert [s.step for s in got] == [s.step for s in ref]
+    resumed_at = {
+        int(float(re.search(r"demStep\s+(\S+);", state.read_text()).group(1)))
+        for name in (f"{STOPS_AT:g}", KILL_AFTER)
+        for state in [runs["case"] / name / "uniform" / "couplingState"]
+    }
+    assert len(resumed_at) == 2
+    for a, b in zip(ref, got, strict=True):
+        ia, ib = np.argsort(a.ids), np.argsort(b.ids)
+        assert np.array_equal(a.ids[ia], b.ids[ib]), a.step
+        assert np.array_equal(a.position[ia], b.position[ib]), a.step
+        assert np.array_equal(a.velocity[ia], b.velocity[ib]), a.step
+        if a.step not in resumed_at and a.n_bonds is not None:
+            assert np.array_equal(a.n_bonds[ia], b.n_bonds[ib]), a.step
+
+
 def test_same_write_times_and_fields(runs) -> None:
     ref, case = runs["reference"], runs["case"]
     names = sorted(p.name for p in ref.iterdir() if re.fullmatch(r"[0-9.e-]+", p.name))
