@@ -247,6 +247,9 @@ def test_same_write_times_and_fields(runs) -> None:
     names = sorted(p.name for p in ref.iterdir() if re.fullmatch(r"[0-9.e-]+", p.name))
     for name in names:
         assert (case / name).is_dir(), f"write time {name} missing"
+    # the newest checkpoint/kept (2) keep their DEM restart and smoothing state
+    kept = [n for n in names if (ref / n / "uniform" / "smoothingState").is_file()]
+    assert kept == ["0.015", "0.02"], kept
     for field in ("U", "p"):
         a = np.asarray(FoamFieldFile(ref / END / field).internal_field, dtype=float)
         b = np.asarray(FoamFieldFile(case / END / field).internal_field, dtype=float)

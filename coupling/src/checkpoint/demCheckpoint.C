@@ -361,6 +361,19 @@ void Foam::demCheckpoint::pruneRestarts() const
     for (label i = 0; i < restarts.size() - kept_; ++i)
     {
         Foam::rm(restartDir_/restarts[i].second());
+        // and its smoothing state (the time directory stays as a result)
+        const fileName stateFile
+        (
+            restarts[i].second().lessExt()/"uniform"/smoothingStateName
+        );
+        Foam::rm(runTime_.globalPath()/stateFile);
+        for (label proc = 0; proc < Pstream::nProcs(); ++proc)
+        {
+            Foam::rm
+            (
+                runTime_.globalPath()/("processor" + Foam::name(proc))/stateFile
+            );
+        }
     }
 }
 

@@ -32,8 +32,8 @@ Description
          DEM restart and holds what the air equations need from the step
          before T (its Courant number) and the origin of the write times.
     Only a time with all four is a checkpoint; a run killed in between
-    resumes from the one before. The newest "kept" DEM restarts are kept
-    (older time directories stay as results).
+    resumes from the one before. The newest "kept" DEM restarts and
+    smoothing states are kept (older time directories stay as results).
 
     A run resumes when it starts at a time T > 0 (controlDict startFrom
     latestTime): LIGGGHTS reads DEM/restart/<T>.restart (variables restart 1
@@ -101,7 +101,8 @@ class demCheckpoint
     //  is rounded), and OpenFOAM's write times on the grid of the first run
     void keepWriteGrid();
 
-    //- Remove all but the newest kept_ DEM restart files (master)
+    //- Remove all but the newest kept_ DEM restart files and smoothing
+    //  states (master)
     void pruneRestarts() const;
 
 public:
