@@ -9,9 +9,18 @@ poured into a steel tray and settled, then timed over a few short runs
 - bondModelUnbonded: `history/bonded / bond / epsd2 / events` with the bonding region
   away from the bed (the cost of the model where nothing bonds: the contact distance
   grows by the contact-sphere gap plus the elongation at break);
-- bondModelBonded: the same with every contact of the bed bonded (the deposit).
+- bondModelBonded: the same with every contact of the bed bonded (the deposit);
+- historyBonded: the project's tangential model alone, `hertz / history/bonded / epsd2`,
+  no cohesion, no events (what the paste model's tangential part costs);
+- pasteOff / pasteOn: `history/bonded / paste / epsd2`, no events, with the paste region
+  away from the bed (what the model costs where no paste acts, e.g. the jet) and over it
+  (every contact and film of the bed under paste: the deposit);
+- pasteEventsOff / pasteEventsOn: the same with `surface events` (the shotcrete scene's
+  contact law), to compare with hertzMindlinEvents.
 
-Throughput is particle-steps per second of each timed run, best of the repeats, in two
+Throughput is particle-steps per second of each timed run, best of the repeats (and of
+the rounds: with --rounds 2 every configuration runs twice, the second round in reverse
+order, so that a load that changes during the run does not favour the first ones), in two
 clocks: wall-clock from LIGGGHTS's own "Loop time", and CPU time (the busiest rank's
 user + system time over the run, sampled from /proc when LIGGGHTS logs the run's end).
 On a shared machine the CPU-time figure is what an idle machine would give for one rank;
@@ -20,6 +29,7 @@ lower bound there. The load average is written too.
 
 Usage: python scripts/benchmark_dem.py [--out docs/benchmarks/dem_throughput.json]
        [--particles 5000] [--settle-steps 30000] [--timed-steps 1000] [--repeats 3]
+       [--rounds 1] [--np 1 2] [--configs hertzMindlin pasteOff pasteOn ...]
 Run it through `source scripts/env.sh` (the project's LIGGGHTS on the PATH).
 """
 
@@ -47,11 +57,19 @@ INPUT = ROOT / "liggghts_inputs" / "verification" / "in.benchmarkBed"
 STOCK = "model hertz tangential history rolling_friction epsd2"
 EVENTS = STOCK + " surface events"
 BONDED = "model hertz tangential history/bonded cohesion bond rolling_friction epsd2 surface events"
-CONFIGS = {  # name: (pair model, wall model, events fix, bonded timed run)
+HISTORY_BONDED = "model hertz tangential history/bonded rolling_friction epsd2"
+PASTE = "model hertz tangential history/bonded cohesion paste rolling_friction epsd2"
+PASTE_EVENTS = PASTE + " surface events"
+CONFIGS = {  # name: (pair model, wall model, events fix, bonded (paste) timed run)
     "hertzMindlin": (STOCK, STOCK, 0, 0),
     "hertzMindlinEvents": (EVENTS, EVENTS, 1, 0),
+    "historyBonded": (HISTORY_BONDED, HISTORY_BONDED, 0, 0),
     "bondModelUnbonded": (BONDED, EVENTS, 1, 0),
     "bondModelBonded": (BONDED, EVENTS, 1, 1),
+    "pasteOff": (PASTE, PASTE, 0, 0),
+    "pasteOn": (PASTE, PASTE, 0, 1),
+    "pasteEventsOff": (PASTE_EVENTS, PASTE_EVENTS, 1, 0),
+    "pasteEventsOn": (PASTE_EVENTS, PASTE_EVENTS, 1, 1),
 }
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 TICK = os.sysconf("SC_CLK_TCK")
@@ -99,7 +117,7 @@ def run_sampled(cmd: list[str], cwd: Path, runs: int) -> tuple[int, list[dict[in
 def measure(work: Path, name: str, nprocs: int, args: argparse.Namespace) -> dict:
     """Run one configuration; return its settling and timed-run figures."""
     pair, wall, events, bonded = CONFIGS[name]
-    run_dir = work / f"{name}_np{nprocs}"
+    run_dir = work / f"{name}_np{nprocs}_{len(list(work.glob(f'{name}_np{nprocs}_*')))}"
     run_dir.mkdir()
     tray = run_dir / "tray.stl"
     write_tray(tray, half=0.1, height=0.3)
@@ -151,6 +169,19 @@ def measure(work: Path, name: str, nprocs: int, args: argparse.Namespace) -> dic
     }
 
 
+def merge_rounds(old: dict, new: dict) -> dict:
+    """One configuration's figures over two rounds: best rates, all samples, load range."""
+    merged = dict(new)
+    for key in ("particleStepsPerSecond", "particleStepsPerCpuSecond"):
+        merged[key + "All"] = old[key + "All"] + new[key + "All"]
+        finite = [r for r in merged[key + "All"] if r == r]  # NaN: no CPU sample
+        merged[key] = max(finite) if finite else float("nan")
+    merged["loadAverageBefore"] = min(old["loadAverageBefore"], new["loadAverageBefore"])
+    merged["loadAverageAfter"] = max(old["loadAverageAfter"], new["loadAverageAfter"])
+    merged["rounds"] = old.get("rounds", 1) + 1
+    return merged
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     default_out = ROOT / "docs" / "benchmarks" / "dem_throughput.json"
@@ -159,38 +190,48 @@ def main() -> None:
     parser.add_argument("--settle-steps", type=int, default=30000)
     parser.add_argument("--timed-steps", type=int, default=1000)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--rounds", type=int, default=1, help="times every configuration runs")
     parser.add_argument("--np", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=list(CONFIGS))
     args = parser.parse_args()
 
-    results = []
+    best: dict[tuple[str, int], dict] = {}
     with tempfile.TemporaryDirectory(prefix="benchmark_dem_") as tmp:
-        for name in args.configs:
-            for nprocs in args.np:
-                result = measure(Path(tmp), name, nprocs, args)
-                results.append(result)
-                print(
-                    f"{name:20s} np {nprocs}: {result['particleStepsPerSecond'] / 1e6:6.2f} M "
-                    f"particle-steps/s wall, {result['particleStepsPerCpuSecond'] / 1e6:6.2f} M "
-                    f"per CPU second, {result['neighbours']} neighbours "
-                    f"(load {result['loadAverageBefore']:.1f})",
-                    flush=True,
-                )
+        for k in range(args.rounds):
+            for name in args.configs if k % 2 == 0 else reversed(args.configs):
+                for nprocs in args.np:
+                    result = measure(Path(tmp), name, nprocs, args)
+                    print(
+                        f"{name:20s} np {nprocs}: {result['particleStepsPerSecond'] / 1e6:6.2f} M "
+                        f"particle-steps/s wall, {result['particleStepsPerCpuSecond'] / 1e6:6.2f} "
+                        f"M per CPU second, {result['neighbours']} neighbours "
+                        f"(load {result['loadAverageBefore']:.1f})",
+                        flush=True,
+                    )
+                    if (name, nprocs) in best:
+                        result = merge_rounds(best[name, nprocs], result)
+                    best[name, nprocs] = result
+    results = [best[name, nprocs] for name in args.configs for nprocs in args.np]
     for key in ("particleStepsPerSecond", "particleStepsPerCpuSecond"):
         base = {r["np"]: r[key] for r in results if r["config"] == "hertzMindlin"}
+        events = {r["np"]: r[key] for r in results if r["config"] == "hertzMindlinEvents"}
         for r in results:
             if r["np"] in base:
                 r[key + "RelativeToHertzMindlin"] = r[key] / base[r["np"]]
+            if r["np"] in events and "Events" in r["config"]:
+                r[key + "RelativeToHertzMindlinEvents"] = r[key] / events[r["np"]]
     header = (
         f"{'config':20s} {'np':>3s} {'M/s wall':>9s} {'M/s CPU':>8s} {'vs HM (wall, CPU)':>18s}"
+        f" {'vs HM+events (CPU)':>19s}"
     )
     print("\n" + header)
     for r in results:
         wall = r.get("particleStepsPerSecondRelativeToHertzMindlin", float("nan"))
         cpu = r.get("particleStepsPerCpuSecondRelativeToHertzMindlin", float("nan"))
+        cpu_events = r.get("particleStepsPerCpuSecondRelativeToHertzMindlinEvents", float("nan"))
         print(
             f"{r['config']:20s} {r['np']:3d} {r['particleStepsPerSecond'] / 1e6:9.2f} "
-            f"{r['particleStepsPerCpuSecond'] / 1e6:8.2f} {wall:9.2f} {cpu:8.2f}"
+            f"{r['particleStepsPerCpuSecond'] / 1e6:8.2f} {wall:9.2f} {cpu:8.2f} {cpu_events:19.2f}"
         )
     args.out.parent.mkdir(parents=True, exist_ok=True)
     report = {
