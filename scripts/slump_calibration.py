@@ -33,9 +33,9 @@ Usage (through ``source scripts/env.sh``; each run is one LIGGGHTS process, run 
 nice'd in the background, one at a time on a shared machine):
 
     python scripts/slump_calibration.py --level quick \
-        --yield-stress 100 300 350 400 450 500 650 1000 3000 \
+        --yield-stress 100 300 350 375 400 450 500 650 1000 3000 \
         --work /tmp/slump --out docs/benchmarks/slump_calibration_quick.json
-    python scripts/slump_calibration.py --level full --yield-stress 890 \
+    python scripts/slump_calibration.py --level full --yield-stress 880 \
         --out docs/benchmarks/slump_full.json
 
 Writes ``--out`` (JSON: every run's slumpResult.json plus sigma_y, mu_p, flow time,
@@ -50,6 +50,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import itertools
 import json
 import math
@@ -273,12 +274,12 @@ def main() -> None:
     columns = ["yieldStress", "plasticViscosity", "flowTime", "timeStep", "slump", "spread",
                "relativeSlump", "relativeSpread", "particles", "speed95", "fractionMoving",
                "atRest", "wallSeconds"]  # fmt: skip
-    with open(table.with_name(table.name + ".part"), "w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(columns)
-        for r in runs:
-            writer.writerow([r[c] for c in columns])
-    os.replace(table.with_name(table.name + ".part"), table)
+    rows = io.StringIO()
+    writer = csv.writer(rows, lineterminator="\n")
+    writer.writerow(columns)
+    for r in runs:
+        writer.writerow([r[c] for c in columns])
+    write_atomically(table, rows.getvalue())
     plot(runs, args.out.with_suffix(".png"), args.level, report["calibration"])
     print(f"calibration: {report['calibration']}")
     print(f"written {args.out}, {table}, {args.out.with_suffix('.png')}")
