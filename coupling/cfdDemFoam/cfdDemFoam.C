@@ -30,6 +30,7 @@ Description
 #include "couplingProfile.H"
 #include "Tuple2.H"
 #include "particleTracks.H"
+#include "demCheckpoint.H"
 
 int main(int argc, char *argv[])
 {
@@ -45,6 +46,7 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "createDEM.H"
     #include "createCoupling.H"
+    #include "createCheckpoint.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -60,6 +62,7 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         profile.enter(couplingProfile::part::cfdOther);
+        #include "beginCheckpointStep.H"
 
         #include "setCouplingDeltaT.H"
 
@@ -99,11 +102,13 @@ int main(int argc, char *argv[])
 
         profile.enter(couplingProfile::part::write);
         runTime.write();
+        checkpoint.write(CoNum, nDemSteps);
         runTime.printExecutionTime(Info);
     }
     profile.endStep();
 
     log.writeSummary(coupling, profile, dem->nGlobal());
+    #include "stopAtCheckpoint.H"
 
     // The DEM input's closing commands (e.g. renaming its .part outputs),
     // only after a clean end of the run.
