@@ -257,17 +257,25 @@ def test_same_write_times_and_fields(runs) -> None:
         assert np.abs(a - b).max() <= ROUND_OFF * scale, field
 
 
+# The slow free fall: write times every WRITE s of simulated time, the signal once the
+# run has passed 1.2 WRITE. The window of a stop "between the write times WRITE and
+# 2 WRITE" is 0.8 WRITE of simulated time (3200 coupling steps): on an idle machine the
+# 0.2 s polling and the signal's way to the solver took up to ~1000 steps.
+WRITE = 4.0  # [s]
+
+
 def slow_free_fall(parent: Path) -> Path:
-    """cases/freeFall for 3000 coupling steps of 1 ms, long enough to be stopped between
-    two write times; a weak gravity and no initial velocity keep the spheres in the box."""
+    """cases/freeFall for 3 WRITE / 1 ms coupling steps, long enough to be stopped between
+    two write times; a weak gravity (0.09 m of fall in all) and no initial velocity keep
+    the spheres in the box."""
     case = copy_case(CASES / "freeFall", parent)
     still = [0.0, 0.0, 0.0]
     set_parameters(
         case,
         {
-            "cfd/endTime": 3.0,
-            "cfd/writeInterval": 1.0,
-            "dem/gravity": 0.02,
+            "cfd/endTime": 3 * WRITE,
+            "cfd/writeInterval": WRITE,
+            "dem/gravity": 0.18 / (3 * WRITE) ** 2,
             "dem/particle1/velocity": still,
             "dem/particle2/velocity": still,
         },
@@ -278,26 +286,27 @@ def slow_free_fall(parent: Path) -> Path:
 def assert_free_fall_resumed(case: Path, t_stop: float, times_in: Path | None = None) -> None:
     where = times_in or case
     times = sorted(float(p.name) for p in where.iterdir() if re.fullmatch(r"[0-9.e-]+", p.name))
-    assert times == [0.0, 1.0, t_stop, 2.0, 3.0], "later writes on the first run's grid"
+    grid = [0.0, WRITE, 2 * WRITE, 3 * WRITE]
+    assert times == sorted([*grid, t_stop]), "later writes on the first run's grid"
     files = sorted(
         (case / "postProcessing/particleTracks").glob("*/tracks.dat"),
         key=lambda p: float(p.parent.name),
     )
     tracks = np.vstack([np.loadtxt(p) for p in files])
     x_exact, _ = free_fall(case, tracks[:, 0], tracks[:, 1])
-    # 3000 coupling steps of 100 DEM steps: round-off of ~1e-17 m per DEM step
-    assert np.abs(tracks[:, 2:5] - x_exact).max() < 1e-11
-    assert tracks[:, 0].max() == pytest.approx(3.0)
+    # 12000 coupling steps of 100 DEM steps: round-off of ~1e-17 m per DEM step, 1.2e-11 m
+    assert np.abs(tracks[:, 2:5] - x_exact).max() < 5e-11
+    assert tracks[:, 0].max() == pytest.approx(3 * WRITE)
 
 
 @pytest.mark.parametrize("ranks", ["1", "2"])
 def test_stop_between_write_times_continues_the_free_fall(tmp_path, ranks) -> None:
     case = slow_free_fall(tmp_path)
     command = ("./Allrun", "-np", ranks)
-    status = interrupt(case, signal.SIGTERM, lambda: simulated_time(case) >= 1.2, *command)
+    status = interrupt(case, signal.SIGTERM, lambda: simulated_time(case) >= 1.2 * WRITE, *command)
     assert status == 75, (case / "allrun.out").read_text()[-2000:]
     t_stop = next(e for e in ledger(case) if e["event"] == "end")["reached"]
-    assert 1.0 < t_stop < 2.0, "stopped at once, between the write times 1 and 2"
+    assert WRITE < t_stop < 2 * WRITE, "stopped at once, between two write times"
     proc = allrun(case, *command)
     assert proc.wait(timeout=600) == 0, (case / "allrun.out").read_text()[-2000:]
     # a parallel run's time directories are the decomposed ones
@@ -311,7 +320,9 @@ def test_batch_job_stops_on_its_warning_and_resumes(tmp_path) -> None:
     resumes and finishes."""
     case = slow_free_fall(tmp_path)
     job = ("bash", str(ROOT / "scripts" / "slurm" / "coupled.sbatch"), str(case))
-    status = interrupt(case, signal.SIGUSR1, lambda: simulated_time(case) >= 1.2, *job, group=False)
+    status = interrupt(
+        case, signal.SIGUSR1, lambda: simulated_time(case) >= 1.2 * WRITE, *job, group=False
+    )
     assert status == 75, (case / "allrun.out").read_text()[-2000:]
     t_stop = next(e for e in ledger(case) if e["event"] == "end")["reached"]
     proc = allrun(case, *job)
