@@ -84,7 +84,8 @@ class Rule:
     pattern : str
         ``section/key`` with ``*`` wildcards (``contacts/*/restitution``).
     kind : str
-        ``scalar`` (a number), ``integer`` (a whole number), ``list`` (numbers, each
+        ``scalar`` (a number), ``integer`` (a whole number), ``prime`` (a prime
+        number, as LIGGGHTS's random seeds must be), ``list`` (numbers, each
         checked against the bounds), ``vector`` (3 numbers, any values), ``word`` (one
         of ``choices``), ``words`` (a list, possibly empty, of ``choices``), ``switch``
         (on/off, yes/no, true/false), ``scalarOrWord`` (a number within the bounds, or one
@@ -169,6 +170,12 @@ RULES: tuple[Rule, ...] = (
         why="the paste coat in metres, the limit of the LIGGGHTS contactRadiusOffset table",
     ),
     _positive("particles/massRate"),
+    Rule(
+        "particles/insertionSeed",
+        "prime",
+        gt=10000,
+        why="LIGGGHTS's fix insert/stream takes a prime seed above 10000",
+    ),
     Rule(
         "particles/maxInletSolidFraction",
         gt=0,
@@ -269,7 +276,8 @@ _DEM_MATERIALS = """
     timestepGuard/rayleighFraction timestepGuard/stepsPerContact timestepGuard/maxImpactSpeed
 """
 _SPRAY = """
-    scene/type mesh/level particles/massRate particles/maxInletSolidFraction bonds/bondingZone
+    scene/type mesh/level particles/massRate particles/insertionSeed
+    particles/maxInletSolidFraction bonds/bondingZone
     run/endTime run/writeInterval
 """
 _AIR = """
@@ -342,6 +350,10 @@ def _bounds_text(rule: Rule) -> list[tuple[float, Callable[[float, float], bool]
     ]
 
 
+def _is_prime(n: int) -> bool:
+    return n > 1 and all(n % k for k in range(2, math.isqrt(n) + 1))
+
+
 def _is_number(value: Value) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 
@@ -355,12 +367,17 @@ def _check_bounds(params: CaseParameters, name: str, value: float, rule: Rule) -
 
 def _apply(params: CaseParameters, name: str, value: Value, rule: Rule) -> None:
     kind = rule.kind
-    if kind in ("scalar", "integer") or (kind == "scalarOrWord" and not isinstance(value, str)):
+    if kind in ("scalar", "integer", "prime") or (
+        kind == "scalarOrWord" and not isinstance(value, str)
+    ):
         if not _is_number(value):
             raise ParameterError(f"{params.source}: parameter {name} = {value!r} is not a number")
-        if kind == "integer" and not isinstance(value, int):
+        if kind in ("integer", "prime") and not isinstance(value, int):
             raise _refuse(params, name, float(value), "a whole number")
         _check_bounds(params, name, value, rule)
+        if kind == "prime" and not _is_prime(int(value)):
+            why = f" ({rule.why})" if rule.why else ""
+            raise _refuse(params, name, value, f"a prime number{why}")
     elif kind == "list":
         items = [value] if _is_number(value) else value
         if isinstance(items, str) or not all(_is_number(v) for v in items) or not items:

@@ -18,6 +18,9 @@ the reference (SPEC: "the finest affordable two-way run"):
   equal to the base's is the base): ``cfdDem/smoothingLength``;
 - coupling mode: ``mode-oneWay``, ``mode-frozenAir`` (air of a steady solution on the
   level's mesh): ``cfdDem/mode``;
+- run-to-run scatter: ``seed-2``, the base with another insertion seed
+  (``particles/insertionSeed``; a statistically independent run of the same settings):
+  its change against the base is the scatter the other levels' changes are read against;
 - reference: ``reference``, the finest mesh asked, half the guard's step, maxCo 1,
   two-way.
 
@@ -41,6 +44,9 @@ MAX_CO = (2.0, 4.0)
 COUPLING_INTERVALS = (2, 4)
 SMOOTHING_DIAMETERS = (1.5, 2.0, 3.0)
 MODES = ("oneWay", "frozenAir")
+SEED_PARAMETER = "particles/insertionSeed"
+# The 6,000,000th prime; the cases' default seed is the 5,000,000th (86028121).
+SCATTER_SEED = 104395301
 COUPLING_INTERVAL_PARAMETER = "cfdDem/couplingInterval"
 
 
@@ -198,6 +204,15 @@ def ladder_levels(
                     "twoWay": "two-way coupling",
                 }[mode],
                 prepare="steadyAir" if mode == "frozenAir" else None,
+            )
+        )
+    if params.has(SEED_PARAMETER) and params.get(SEED_PARAMETER) != SCATTER_SEED:
+        levels.append(
+            level(
+                "seed-2",
+                "scatter",
+                {SEED_PARAMETER: SCATTER_SEED},
+                f"the base with insertion seed {SCATTER_SEED}: run-to-run scatter",
             )
         )
     finest = min([base_mesh, *mesh_levels], key=lambda m: float(factors[m]))
