@@ -55,21 +55,30 @@ def _round_down(value: float, digits: int = 3) -> float:
     return math.floor(value / 10**exponent * (1 + 1e-12)) * 10**exponent
 
 
-def dem_step_parameters(params: CaseParameters, dem_step: float) -> dict[str, float]:
-    """``dem/timeStep`` = dem_step, with the CFD steps kept whole multiples of it.
+def dem_step_parameters(
+    params: CaseParameters, dem_step: float, write_interval: float | None = None
+) -> dict[str, float]:
+    """``dem/timeStep`` at most dem_step, with every coupled interval a whole multiple of it.
 
-    ``cfdDem/deltaT`` (the first CFD step) keeps its number of DEM steps;
-    ``cfdDem/maxDeltaT`` becomes the largest whole multiple of the new step not above
-    the case's value.
+    The step is shortened to the write interval divided by a whole number (the solver
+    writes only at DEM steps; ``write_interval`` default ``run/writeInterval``), so a
+    guard's step such as 6.13e-7 s becomes 1e-3 / 1632. ``cfdDem/deltaT`` (the first CFD
+    step) keeps its number of DEM steps; ``cfdDem/maxDeltaT`` becomes the largest whole
+    multiple of the new step not above the case's value. Values are written at full
+    precision: rounded, they would not be whole multiples of one another.
     """
     old = params.scalar("dem/timeStep", gt=0)
     first = params.scalar("cfdDem/deltaT", gt=0)
     largest = params.scalar("cfdDem/maxDeltaT", gt=0)
+    if write_interval is None and params.has("run/writeInterval"):
+        write_interval = params.scalar("run/writeInterval", gt=0)
+    if write_interval is not None:
+        dem_step = write_interval / math.ceil(write_interval / dem_step * (1 - 1e-12))
     steps = max(1, round(first / old))
     return {
-        "dem/timeStep": float(f"{dem_step:.6g}"),
-        "cfdDem/deltaT": float(f"{steps * dem_step:.6g}"),
-        "cfdDem/maxDeltaT": float(f"{max(1, math.floor(largest / dem_step)) * dem_step:.6g}"),
+        "dem/timeStep": dem_step,
+        "cfdDem/deltaT": steps * dem_step,
+        "cfdDem/maxDeltaT": max(1, math.floor(largest / dem_step * (1 + 1e-12))) * dem_step,
     }
 
 
@@ -109,6 +118,9 @@ def ladder_levels(
         shared.update(end_time_parameters(params, end_time))
     factors = params.get("mesh/levelFactors")
     base_mesh = params.word("mesh/level", tuple(factors))
+    write_interval = shared.get("run/writeInterval")
+    if write_interval is None and params.has("run/writeInterval"):
+        write_interval = params.scalar("run/writeInterval", gt=0)
     guard = timestep_limits(params).proposed_step
     guard_step = _round_down(guard)
     half_step = _round_down(guard / 2)
@@ -150,7 +162,7 @@ def ladder_levels(
         level(
             "demStep-guard",
             "demStep",
-            dem_step_parameters(params, guard_step),
+            dem_step_parameters(params, guard_step, write_interval),
             f"DEM step {guard_step:.3g} s, the time-step guard's proposed step",
         )
     )
@@ -158,7 +170,7 @@ def ladder_levels(
         level(
             "demStep-half",
             "demStep",
-            dem_step_parameters(params, half_step),
+            dem_step_parameters(params, half_step, write_interval),
             f"DEM step {half_step:.3g} s, half the guard's",
         )
     )
@@ -220,7 +232,7 @@ def ladder_levels(
         "mesh/level": finest,
         "cfdDem/maxCo": min(1.0, params.scalar("cfdDem/maxCo")),
         "cfdDem/mode": "twoWay",
-        **dem_step_parameters(params, half_step),
+        **dem_step_parameters(params, half_step, write_interval),
     }
     levels.append(
         level(

@@ -98,8 +98,10 @@ def _changed(params: CaseParameters, changes: dict[str, Any]) -> CaseParameters:
     return CaseParameters(entries=entries, source=params.source)
 
 
-def _guard_step(params: CaseParameters, changes: dict[str, Any]) -> dict[str, Any]:
-    changed = _changed(params, changes)
+def _guard_step(
+    params: CaseParameters, changes: dict[str, Any], shared: dict[str, Any]
+) -> dict[str, Any]:
+    changed = _changed(params, {**shared, **changes})
     step = timestep_limits(changed).proposed_step
     return {**changes, **dem_step_parameters(changed, step)}
 
@@ -129,12 +131,12 @@ def suite_levels(params: CaseParameters, end_time: float | None = None) -> list[
     cases = {
         "stiffContacts": (stiff, "contacts 100x stiffer (G x 100), the case's DEM step"),
         "stiffContactsGuardStep": (
-            _guard_step(params, stiff),
+            _guard_step(params, stiff, shared),
             "contacts 100x stiffer at the guard's proposed step",
         ),
         "smallParticles": (small, "particles 10x smaller, the same number per second"),
         "smallParticlesGuardStep": (
-            _guard_step(params, small),
+            _guard_step(params, small, shared),
             "particles 10x smaller at the guard's proposed step",
         ),
         "denseInlet": ({"particles/massRate": 3 * rate}, "3x the mass rate"),
