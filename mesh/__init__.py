@@ -5,9 +5,10 @@ It feeds the CFD mesh (``constant/polyMesh`` through gmshToFoam) and the DEM wal
 ``python -m mesh CASE_DIR [--level quick|coarse|medium|fine] [--scene full|nozzle|freeJet]``.
 """
 
+from casesetup.nozzle import NozzleGeometry
+
 from mesh.build import MeshResult, build_mesh
 from mesh.errors import MeshError
-from mesh.geometry import NozzleGeometry
 from mesh.spec import LEVELS, SCENES, MeshSpec, nozzle_geometry, read_spec
 
 __all__ = [

@@ -24,8 +24,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from casesetup.nozzle import NozzleGeometry
 
-from mesh.geometry import NozzleGeometry
 from mesh.polymesh import read_boundary, read_faces, read_labels, read_points
 
 

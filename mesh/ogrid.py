@@ -19,8 +19,7 @@ import math
 from dataclasses import dataclass, field
 
 import gmsh
-
-from mesh.geometry import NozzleGeometry
+from casesetup.nozzle import NozzleGeometry
 
 # Square corners sit at this fraction of the radius: the central cells are then about
 # 0.7 times the wall cells and the ring cells stay close to square.

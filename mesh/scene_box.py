@@ -16,8 +16,8 @@ import itertools
 import math
 
 import gmsh
+from casesetup.nozzle import STATION_TOLERANCE
 
-from mesh.geometry import STATION_TOLERANCE
 from mesh.jetcore import JetCore, Ring, build_jet_core, mantle_cell_size
 from mesh.model import SceneModel
 from mesh.ogrid import OGrid, build_ogrid, circle_arcs, ring_points

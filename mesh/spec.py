@@ -10,8 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from casesetup import CaseParameters, ParameterError
-
-from mesh.geometry import NozzleGeometry
+from casesetup.nozzle import NozzleGeometry, nozzle_geometry
 
 SCENES = ("full", "nozzle", "freeJet")
 LEVELS = ("quick", "coarse", "medium", "fine")
@@ -107,40 +106,6 @@ class MeshSpec:
 
 def _refuse(params: CaseParameters, name: str, value: float, rule: str) -> ParameterError:
     return ParameterError(f"{params.source}: parameter {name} = {value:g} must be {rule}")
-
-
-def nozzle_geometry(params: CaseParameters, need_wall: bool = True) -> NozzleGeometry:
-    """Read and check the nozzle's dimensions (``geometry`` section).
-
-    ``need_wall`` is False for scenes without the nozzle body (only its inside is meshed).
-    """
-    length = {
-        key: params.scalar(f"geometry/{key}", gt=0)
-        for key in (
-            "mixingDiameter",
-            "mixingLength",
-            "contractionLength",
-            "outletDiameter",
-            "accelerationLength",
-        )
-    }
-    if length["outletDiameter"] > length["mixingDiameter"]:
-        raise _refuse(
-            params,
-            "geometry/outletDiameter",
-            length["outletDiameter"],
-            f"<= geometry/mixingDiameter = {length['mixingDiameter']:g} "
-            "(the contraction section narrows the nozzle)",
-        )
-    wall = params.scalar("geometry/wallThickness", gt=0) if need_wall else 0.0
-    return NozzleGeometry(
-        mixing_diameter=length["mixingDiameter"],
-        mixing_length=length["mixingLength"],
-        contraction_length=length["contractionLength"],
-        outlet_diameter=length["outletDiameter"],
-        acceleration_length=length["accelerationLength"],
-        wall_thickness=wall,
-    )
 
 
 def _check_particles(params: CaseParameters, nozzle: NozzleGeometry) -> None:

@@ -30,8 +30,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from casesetup import CaseParameters, ParameterError, load_parameters
+from casesetup.nozzle import NozzleGeometry, nozzle_geometry
+from casesetup.scene import Scene
 
-from mesh import NozzleGeometry, nozzle_geometry
 from postprocessing.atomic import write_atomically
 from postprocessing.errors import CorruptInputError, MissingInputError, RunDirectoryError
 
@@ -76,12 +77,14 @@ class AirScene:
         ``scene/type``: full (nozzle, jet, sprayed wall) or freeJet (no wall).
     nozzle : NozzleGeometry
         The nozzle's inner profile, read and checked as the mesh reads it
-        (``mesh.nozzle_geometry``; no wall thickness: only the inside is sampled).
+        (``casesetup.nozzle.nozzle_geometry``; no wall thickness: only the inside is sampled).
     domain_end : float
         x where the domain ends downstream: the sprayed wall L_w (full) or
         ``geometry/freeJetLength`` (freeJet) [m].
     lateral_extent : float
         Half-width (full) or radius (freeJet) of the jet domain [m].
+    wall : casesetup.scene.Scene or None
+        The sprayed wall and its near-wall rule (full); None for the free jet.
     density, speed_of_sound : float
         ``air/density`` [kg/m3] and ``air/speedOfSound`` [m/s].
     """
@@ -90,21 +93,19 @@ class AirScene:
     nozzle: NozzleGeometry
     domain_end: float
     lateral_extent: float
+    wall: Scene | None
     density: float
     speed_of_sound: float
-
-    @property
-    def has_sprayed_wall(self) -> bool:
-        """Whether the domain ends at the sprayed wall."""
-        return self.scene == "full"
 
 
 def air_scene(params: CaseParameters) -> AirScene:
     """Read :class:`AirScene` from a case's parameters (each value checked > 0)."""
     scene = params.word("scene/type", ("full", "freeJet"))
     nozzle = nozzle_geometry(params, need_wall=False)
+    wall = None
     if scene == "full":
-        end = params.scalar("geometry/wallDistance", gt=0)
+        wall = Scene(nozzle=nozzle, wall_distance=params.scalar("geometry/wallDistance", gt=0))
+        end = wall.wall_distance
         lateral = params.scalar("geometry/domainHalfWidth", gt=0)
     else:
         end = params.scalar("geometry/freeJetLength", gt=0)
@@ -114,6 +115,7 @@ def air_scene(params: CaseParameters) -> AirScene:
         nozzle=nozzle,
         domain_end=end,
         lateral_extent=lateral,
+        wall=wall,
         density=params.scalar("air/density", gt=0),
         speed_of_sound=params.scalar("air/speedOfSound", gt=0),
     )
@@ -137,7 +139,7 @@ def check_parameters(case_dir: str | Path) -> list[str]:
         and the limit.
     """
     params = load_parameters(case_dir)
-    air_scene(params)
+    scene = air_scene(params)
     u_in = params.scalar("air/inletVelocity", gt=0)
     params.scalar("air/viscosity", gt=0)
     params.scalar("air/inletTurbulenceIntensity", gt=0, le=0.5)
@@ -163,9 +165,7 @@ def check_parameters(case_dir: str | Path) -> list[str]:
         params.scalar("cfd/transient/maxCourant", gt=0, le=10)
         params.scalar("cfd/transient/maxDeltaT", ge=dt)
         params.scalar("cfd/transient/writeInterval", gt=0, le=end)
-    d1 = params.scalar("geometry/mixingDiameter", gt=0)
-    d3 = params.scalar("geometry/outletDiameter", gt=0)
-    mach = u_in * (d1 / d3) ** 2 / params.scalar("air/speedOfSound", gt=0)
+    mach = u_in * scene.nozzle.area_ratio / params.scalar("air/speedOfSound", gt=0)
     if mach > MACH_WARNING:
         return [
             f"expected mean exit Mach number {mach:.2f} = air/inletVelocity (D1/D3)^2 / "
@@ -766,8 +766,8 @@ def air_metrics(
         centres, speed = fields.cell_speed()
         i_max = int(np.argmax(speed))
         near_axis = near_max = None
-        if scene.has_sprayed_wall:
-            x_zone = scene.domain_end - near_wall_distance
+        if scene.wall is not None:
+            x_zone = scene.wall.near_wall_start(near_wall_distance)
             zone_point = np.array([[x_zone, 0.0, 0.0]])
             near_axis = float(_speed(fields.sample(zone_point, ("U",))["U"])[0])
             in_zone = centres[:, 0] >= x_zone

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from casesetup.scene import Scene
 from numpy.typing import NDArray
 
 from postprocessing.events import FLAG_OPEN_AT_END, EventStream
@@ -77,7 +78,7 @@ class CollisionMetrics:
 
 def collision_metrics(
     events: EventStream,
-    wall_distance: float,
+    scene: Scene,
     near_wall_distance: float,
     time_edges: NDArray[np.float64],
 ) -> CollisionMetrics:
@@ -96,8 +97,8 @@ def collision_metrics(
     Parameters
     ----------
     events : EventStream
-    wall_distance : float
-        L_w [m].
+    scene : casesetup.scene.Scene
+        The sprayed wall x = L_w and the near-wall rule (`Scene.near_wall`).
     near_wall_distance : float
         d_w [m].
     time_edges : ndarray
@@ -111,7 +112,7 @@ def collision_metrics(
     peaks = {}
     for kind in CONTACT_KINDS:
         rec = events.of_kind(kind)
-        close = rec["x"] >= wall_distance - near_wall_distance
+        close = scene.near_wall(rec["x"], near_wall_distance)
         counts[kind] = int(rec.size)
         near[kind] = int(close.sum())
         open_end[kind] = int(np.count_nonzero(rec["flags"] & FLAG_OPEN_AT_END))
@@ -129,7 +130,7 @@ def collision_metrics(
         for kind in COAT_KINDS:
             rec = events.of_kind(kind)
             coat[kind] = int(rec.size)
-            coat_near[kind] = int(np.count_nonzero(rec["x"] >= wall_distance - near_wall_distance))
+            coat_near[kind] = int(np.count_nonzero(scene.near_wall(rec["x"], near_wall_distance)))
     return CollisionMetrics(
         counts=counts,
         near_wall_counts=near,

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from casesetup.scene import Scene
 from numpy.typing import NDArray
 
 from postprocessing.sizes import particle_mass
@@ -37,9 +38,7 @@ class DepositHistory:
     count: NDArray[np.int64]
 
 
-def deposited(
-    snapshot: ParticleSnapshot, wall_distance: float, bonding_zone: float
-) -> NDArray[np.bool_]:
+def deposited(snapshot: ParticleSnapshot, scene: Scene, bonding_zone: float) -> NDArray[np.bool_]:
     """Deposited particles: bonded (``nBonds`` > 0) and within the bonding zone of the wall.
 
     Bonds form only within the bonding zone (SPEC section 4), so a bonded particle there
@@ -48,13 +47,13 @@ def deposited(
     """
     if snapshot.n_bonds is None:
         return np.zeros(snapshot.count, dtype=bool)
-    near = snapshot.position[:, 0] >= wall_distance - bonding_zone
+    near = scene.near_wall(snapshot.position[:, 0], bonding_zone)
     return near & (snapshot.n_bonds > 0)
 
 
 def deposit_history(
     snapshots: Sequence[ParticleSnapshot],
-    wall_distance: float,
+    scene: Scene,
     bonding_zone: float,
     density: float,
 ) -> DepositHistory:
@@ -69,8 +68,8 @@ def deposit_history(
     Parameters
     ----------
     snapshots : sequence of ParticleSnapshot
-    wall_distance : float
-        L_w [m].
+    scene : casesetup.scene.Scene
+        The sprayed wall x = L_w and the near-wall rule.
     bonding_zone : float
         [m].
     density : float
@@ -85,10 +84,10 @@ def deposit_history(
     mass = np.zeros(n)
     count = np.zeros(n, dtype=np.int64)
     for j, snap in enumerate(snapshots):
-        sel = deposited(snap, wall_distance, bonding_zone)
+        sel = deposited(snap, scene, bonding_zone)
         count[j] = int(sel.sum())
         if count[j]:
-            depth = wall_distance - snap.position[sel, 0] + 0.5 * snap.diameter[sel]
+            depth = scene.distance_to_wall(snap.position[sel, 0]) + 0.5 * snap.diameter[sel]
             thickness[j] = float(np.quantile(depth, THICKNESS_QUANTILE))
             mass[j] = float(particle_mass(snap.diameter[sel], density).sum())
     times = np.array([s.time for s in snapshots], dtype=np.float64)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
+from casesetup.scene import Scene
 from numpy.typing import NDArray
 
 from postprocessing.events import EventStream
@@ -33,7 +34,7 @@ ARRIVAL_KINDS = ("arrived", "firstSprayedWallContact")
 class JetPopulation(Protocol):
     """Which particles of a snapshot are the jet (`FirstFlight` or `FreeJet`)."""
 
-    wall_distance: float
+    scene: Scene
     near_wall_distance: float
 
     @property
@@ -59,19 +60,19 @@ class FreeJet:
 
     Attributes
     ----------
-    wall_distance : float
-        L_w [m].
+    scene : casesetup.scene.Scene
+        The sprayed wall x = L_w and the near-wall rule.
     near_wall_distance : float
         d_w [m].
     """
 
-    wall_distance: float
+    scene: Scene
     near_wall_distance: float
 
     @property
     def end(self) -> float:
         """x where the free jet ends, L_w - d_w [m]."""
-        return self.wall_distance - self.near_wall_distance
+        return self.scene.near_wall_start(self.near_wall_distance)
 
     @property
     def name(self) -> str:
@@ -111,8 +112,8 @@ class FirstFlight:
 
     Attributes
     ----------
-    wall_distance : float
-        L_w [m].
+    scene : casesetup.scene.Scene
+        The sprayed wall x = L_w and the near-wall rule.
     near_wall_distance : float
         d_w [m].
     arrival_ids : ndarray
@@ -123,7 +124,7 @@ class FirstFlight:
         The event kind used (``arrived`` or ``firstSprayedWallContact``).
     """
 
-    wall_distance: float
+    scene: Scene
     near_wall_distance: float
     arrival_ids: NDArray[np.int64]
     arrival_times: NDArray[np.float64]
@@ -132,7 +133,7 @@ class FirstFlight:
     @property
     def end(self) -> float:
         """x where the first-flight zone ends, L_w - d_w [m]."""
-        return self.wall_distance - self.near_wall_distance
+        return self.scene.near_wall_start(self.near_wall_distance)
 
     @property
     def name(self) -> str:
@@ -159,15 +160,15 @@ class FirstFlight:
 
 
 def first_flight(
-    events: EventStream, wall_distance: float, near_wall_distance: float
+    events: EventStream, scene: Scene, near_wall_distance: float
 ) -> FirstFlight | None:
     """The `FirstFlight` of a run from its event stream; None if no arrival kind is declared.
 
     Parameters
     ----------
     events : EventStream
-    wall_distance : float
-        L_w [m].
+    scene : casesetup.scene.Scene
+        The sprayed wall x = L_w.
     near_wall_distance : float
         d_w [m].
 
@@ -186,7 +187,7 @@ def first_flight(
     first = np.ones(ids.size, dtype=bool)
     first[1:] = ids[1:] != ids[:-1]
     return FirstFlight(
-        wall_distance=wall_distance,
+        scene=scene,
         near_wall_distance=near_wall_distance,
         arrival_ids=ids[first],
         arrival_times=times[first],
@@ -280,7 +281,7 @@ def speed_profile(
     classes : sequence of float
         Class diameters [m].
     population : FirstFlight or FreeJet
-        Which particles count; its ``wall_distance`` is L_w [m].
+        Which particles count; its ``scene.wall_distance`` is L_w [m].
     bin_width : float
         w [m].
 
@@ -297,7 +298,7 @@ def speed_profile(
     x_all = np.concatenate(x) if x else np.empty(0)
     speed_all = np.concatenate(speed) if speed else np.empty(0)
     cls_all = np.concatenate(cls) if cls else np.empty(0, dtype=np.int64)
-    wall_distance = population.wall_distance
+    wall_distance = population.scene.wall_distance
     inside = x_all < wall_distance
     x_all, speed_all, cls_all = x_all[inside], speed_all[inside], cls_all[inside]
     start = np.floor(min(x_all.min(initial=0.0), 0.0) / bin_width) * bin_width
@@ -579,5 +580,5 @@ def jet_centroid(
     deflection = None
     if filled.sum() >= 3:
         fit = np.polyfit(centres[filled], y[filled], 2, w=np.sqrt(count[filled]))
-        deflection = float(-np.polyval(fit, population.wall_distance))
+        deflection = float(-np.polyval(fit, population.scene.wall_distance))
     return CentroidLine(edges=edges, y=y, z=z, count=count, fit=fit, deflection=deflection)

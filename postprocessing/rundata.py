@@ -26,7 +26,7 @@ from postprocessing.rebound import (
     has_rebound_events,
 )
 from postprocessing.runinfo import RunInfo, run_info
-from postprocessing.scene import Scene, scene_from_parameters
+from postprocessing.scene import RunScene, run_scene
 from postprocessing.snapshots import ParticleSnapshot, find_snapshots, read_snapshots
 from postprocessing.window import AnalysisWindow, check_window, resolve_window
 
@@ -104,11 +104,11 @@ class RunData:
             self.parameter_problem = f"no caseParameters file in {self.path}"
         except ParameterError as exc:
             self.parameter_problem = str(exc)
-        self.scene: Scene | None = None
+        self.scene: RunScene | None = None
         self.scene_problem: str | None = self.parameter_problem
         if self.parameters is not None:
             try:
-                self.scene = scene_from_parameters(self.parameters)
+                self.scene = run_scene(self.parameters)
             except ParameterError as exc:
                 self.scene_problem = str(exc)
         self.snapshot_paths, self.incomplete_snapshots = find_snapshots(self.path / "DEM" / "post")
@@ -176,7 +176,7 @@ class RunData:
         if has_rebound_events(events):
             return from_events(events)
         return from_contacts_and_snapshots(
-            events, self.snapshots, self.scene.wall_distance, self.scene.bonding_zone
+            events, self.snapshots, self.scene.geometry, self.scene.bonding_zone
         )
 
     @cached_property
@@ -197,8 +197,8 @@ class RunData:
         d_w = self.options.near_wall_distance
         flight = None
         if self.events is not None:
-            flight = first_flight(self.events, self.scene.wall_distance, d_w)
-        return flight or FreeJet(self.scene.wall_distance, d_w)
+            flight = first_flight(self.events, self.scene.geometry, d_w)
+        return flight or FreeJet(self.scene.geometry, d_w)
 
     @cached_property
     def steady_jet(self) -> SteadyJet | None:

@@ -1,21 +1,26 @@
-"""What the metrics need to know about a run's scene, from its ``caseParameters``."""
+"""What the metrics need to know about a run's scene, from its ``caseParameters``.
+
+The geometry (jet axis, exit plane, sprayed wall, near-wall rule) is `casesetup.scene.Scene`,
+the one object every layer asks; this adds what is sprayed at it.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 from casesetup import CaseParameters
+from casesetup.scene import Scene, scene_from_parameters
 
 
 @dataclass(frozen=True)
-class Scene:
+class RunScene:
     """Scene quantities used by the particle, collision and rebound metrics (SI units).
 
     Attributes
     ----------
-    wall_distance : float
-        ``geometry/wallDistance``: the sprayed wall is the plane x = L_w [m]; the nozzle
-        exit is at x = 0 and the nozzle axis is the x axis (y = z = 0).
+    geometry : casesetup.scene.Scene
+        Nozzle, exit plane x = 0, sprayed wall x = L_w (``geometry/wallDistance``) and
+        the near-wall rule.
     particle_density : float
         ``particles/density`` [kg/m3]: mass of a particle = density * pi d^3 / 6.
     diameters : tuple of float
@@ -26,15 +31,20 @@ class Scene:
         ``particles/massRate`` [kg/s], the nominal insertion rate.
     """
 
-    wall_distance: float
+    geometry: Scene
     particle_density: float
     diameters: tuple[float, ...]
     bonding_zone: float
     mass_rate: float
 
+    @property
+    def wall_distance(self) -> float:
+        """L_w [m] (``geometry.wall_distance``)."""
+        return self.geometry.wall_distance
 
-def scene_from_parameters(params: CaseParameters) -> Scene:
-    """Read the `Scene` from a case's parameters.
+
+def run_scene(params: CaseParameters) -> RunScene:
+    """Read the `RunScene` from a case's parameters.
 
     Raises
     ------
@@ -42,8 +52,8 @@ def scene_from_parameters(params: CaseParameters) -> Scene:
         A needed parameter is missing or out of range (the message names it).
     """
     diameters = tuple(float(d) for d in params.get("particles/diameters"))
-    return Scene(
-        wall_distance=params.scalar("geometry/wallDistance", gt=0),
+    return RunScene(
+        geometry=scene_from_parameters(params),
         particle_density=params.scalar("particles/density", gt=0),
         diameters=tuple(sorted(diameters)),
         bonding_zone=params.scalar("bonds/bondingZone", gt=0),

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 from casesetup import load_parameters
+from casesetup.scene import Scene, scene_from_parameters
 
 from postprocessing.events import DOCUMENTED_KINDS
 
@@ -64,6 +65,12 @@ RECORD = [
     ["diameterI", "<f4"], ["value1", "<f4"], ["value2", "<f4"], ["value3", "<f4"],
 ]  # fmt: skip
 DTYPE = np.dtype([(name, code) for name, code in RECORD])
+
+
+def shotcrete_scene(wall_distance: float = 1.2) -> Scene:
+    """The scene of cases/shotcrete (its nozzle) with the sprayed wall at x = wall_distance."""
+    scene = scene_from_parameters(load_parameters(CASES / "shotcrete"))
+    return Scene(nozzle=scene.nozzle, wall_distance=wall_distance)
 
 
 def write_snapshot(

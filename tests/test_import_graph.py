@@ -30,16 +30,17 @@ import pytest
 from support import python_packages
 
 # The modules every package builds on: the case parameters and their error, the nozzle
-# geometry, the atomic writer (and the post-processing's name for it). They import nothing
-# of the project but each other.
+# geometry and the scene (jet axis, sprayed wall, near-wall rule), the atomic writer (and
+# the post-processing's name for it). They import nothing of the project but each other.
 BOTTOM = frozenset(
     {
         "casesetup",  # its __init__ re-exports CaseParameters, ParameterError, load_parameters
         "casesetup.errors",
         "casesetup.parameters",
         "casesetup.atomic",
+        "casesetup.nozzle",
+        "casesetup.scene",
         "mesh.errors",
-        "mesh.geometry",
         "postprocessing.atomic",
     }
 )

@@ -3,7 +3,7 @@
 Meshes are read with VTK's OpenFOAM reader (pyvista), STL files with meshio and with
 LIGGGHTS itself, not with the generator's own code.
 
-Closed forms (mesh.geometry): nozzle volume = two cylinders + frustum, inlet area
+Closed forms (casesetup.nozzle): nozzle volume = two cylinders + frustum, inlet area
 pi D1^2/4, inner wall area = cylinder mantles + cone mantle. The nozzle's circles are
 meshed as N-gons (N = mesh/circumferentialCells / factor: 16 at quick, 32 at coarse),
 whose area is k = sin(2 pi/N)/(2 pi/N) times the circle's (0.97450 at 16, 0.99359 at 32);

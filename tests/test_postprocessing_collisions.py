@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from support import write_events
+from support import shotcrete_scene, write_events
 
 from postprocessing.collisions import collision_metrics
 from postprocessing.events import DOCUMENTED_KINDS, find_event_files, read_events
 
 WALL = 1.2
+SCENE = shotcrete_scene(WALL)
 
 
 def test_known_event_file_gives_known_counts(tmp_path) -> None:
@@ -67,7 +68,7 @@ def test_known_event_file_gives_known_counts(tmp_path) -> None:
     write_events(tmp_path, rows[1::2], rank=1, n_ranks=2)
     events = read_events(find_event_files(tmp_path), progress=False)
     edges = np.linspace(0.0, 1.0, 11)
-    m = collision_metrics(events, WALL, 0.1, edges)
+    m = collision_metrics(events, SCENE, 0.1, edges)
     assert m.counts == {"particleParticle": 10, "particleNozzleWall": 3, "particleSprayedWall": 78}
     assert m.near_wall_counts == {
         "particleParticle": 4,
@@ -103,13 +104,13 @@ def test_stream_without_coat_kinds_has_no_coat_counts(tmp_path) -> None:
         tmp_path, [{"kind": "particleSprayedWall", "time": 0.1, "x": WALL}], kinds=old_kinds
     )
     events = read_events(find_event_files(tmp_path), progress=False)
-    m = collision_metrics(events, WALL, 0.1, np.array([0.0, 1.0]))
+    m = collision_metrics(events, SCENE, 0.1, np.array([0.0, 1.0]))
     assert m.coat_counts is None and m.coat_near_wall_counts is None
 
 
 def test_no_particle_collisions_near_the_wall_gives_no_ratio(tmp_path) -> None:
     write_events(tmp_path, [{"kind": "particleSprayedWall", "time": 0.1, "x": WALL}])
     events = read_events(find_event_files(tmp_path), progress=False)
-    m = collision_metrics(events, WALL, 0.1, np.array([0.0, 1.0]))
+    m = collision_metrics(events, SCENE, 0.1, np.array([0.0, 1.0]))
     assert m.wall_to_particle_ratio is None
     assert m.peak_force["particleParticle"].count == 0

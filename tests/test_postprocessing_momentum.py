@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from conftest import run
 from foamlib import FoamFieldFile
-from support import HALF, SLOPE, U0, box_duct, write_snapshot
+from support import HALF, SLOPE, U0, box_duct, shotcrete_scene, write_snapshot
 
 from postprocessing.momentum import momentum_budget
 from postprocessing.particles import FreeJet
@@ -63,7 +63,14 @@ def test_air_and_particle_fluxes_through_planes(duct, tmp_path) -> None:
     snap = read_snapshot(write_snapshot(tmp_path, 1, 3.0, pos, vel, d))
     planes = [0.4, 0.8]
     budget = momentum_budget(
-        duct, planes, RHO_AIR, ["3"], [snap, snap], RHO_P, FreeJet(1.2, 0.1), slab=0.05
+        duct,
+        planes,
+        RHO_AIR,
+        ["3"],
+        [snap, snap],
+        RHO_P,
+        FreeJet(shotcrete_scene(1.2), 0.1),
+        slab=0.05,
     )
     area = (2 * HALF) ** 2
     for k, x in enumerate(planes):

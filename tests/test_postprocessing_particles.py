@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from support import write_events, write_snapshot
+from support import shotcrete_scene, write_events, write_snapshot
 
 from postprocessing.events import find_event_files, read_events
 from postprocessing.particles import (
@@ -25,7 +25,8 @@ from postprocessing.sizes import LARGE_PARTICLES, SMALL_PARTICLES
 from postprocessing.snapshots import read_snapshot
 
 WALL = 1.2
-FREE_JET = FreeJet(wall_distance=WALL, near_wall_distance=0.1)
+SCENE = shotcrete_scene(WALL)
+FREE_JET = FreeJet(scene=SCENE, near_wall_distance=0.1)
 CLASSES = (0.004, 0.006, 0.008, 0.010, 0.012)
 
 
@@ -110,7 +111,7 @@ def test_first_flight_jet_through_a_rebound_cloud_gives_the_cone_angle(tmp_path)
     write_events(tmp_path / "events", sorted(rows, key=lambda r: r["time"]))
     events = read_events(find_event_files(tmp_path / "events"), progress=False)
 
-    flight = first_flight(events, WALL, 0.1)
+    flight = first_flight(events, SCENE, 0.1)
     assert flight is not None and flight.source == "arrived"
     result = diffusion_angle([snap], SMALL_PARTICLES, flight)
     assert result.count == n_jet and result.population == "firstFlight"
@@ -135,7 +136,7 @@ def test_first_flight_falls_back_to_first_wall_contact_events(tmp_path) -> None:
         kinds=kinds,
     )
     events = read_events(find_event_files(tmp_path), progress=False)
-    flight = first_flight(events, WALL, 0.1)
+    flight = first_flight(events, SCENE, 0.1)
     assert flight.source == "firstSprayedWallContact"
     pos = np.column_stack([np.full(6, 0.5), np.zeros(6), np.zeros(6)])
     vel = np.tile([10.0, 0.0, 0.0], (6, 1))
@@ -145,7 +146,7 @@ def test_first_flight_falls_back_to_first_wall_contact_events(tmp_path) -> None:
     no_arrivals = read_events(
         [write_events(tmp_path / "b", [], kinds={"particleParticle": 1})], progress=False
     )
-    assert first_flight(no_arrivals, WALL, 0.1) is None
+    assert first_flight(no_arrivals, SCENE, 0.1) is None
 
 
 def test_xy_projection_of_planar_fans(tmp_path) -> None:
@@ -223,7 +224,7 @@ def test_headline_speed_profile_leaves_out_arrived_particles(tmp_path) -> None:
     snap = read_snapshot(write_snapshot(tmp_path, 1, 0.4, pos, vel, 0.004))
     write_events(tmp_path / "events", [{"kind": "arrived", "idI": 2, "time": 0.3}])
     events = read_events(find_event_files(tmp_path / "events"), progress=False)
-    profile = speed_profile([snap], CLASSES, first_flight(events, WALL, 0.1), 0.1)
+    profile = speed_profile([snap], CLASSES, first_flight(events, SCENE, 0.1), 0.1)
     assert profile.mean[0, 5] == pytest.approx(20.0) and profile.count[0, 5] == 1
     assert profile.mean[0, 3] == pytest.approx(10.0)
     assert np.nanmax(profile.mean[0]) == pytest.approx(20.0)  # the headline speed

@@ -27,12 +27,12 @@ def collisions_section(run: RunData, out: Path) -> Section:
     if missing:
         raise SkipSection(f"{events.files[0]}: the stream declares no {', '.join(missing)} events")
     metrics = collision_metrics(
-        events, run.scene.wall_distance, run.options.near_wall_distance, run.time_edges
+        events, run.scene.geometry, run.options.near_wall_distance, run.time_edges
     )
     window = run.window
     in_window = collision_metrics(
         window.events(events),
-        run.scene.wall_distance,
+        run.scene.geometry,
         run.options.near_wall_distance,
         run.time_edges,
     )

@@ -30,9 +30,7 @@ def deposit_section(run: RunData, out: Path) -> Section:
             f"snapshots carry no nBonds array (e.g. {snaps[0].path.name}): no deposit"
         )
     scene = run.scene
-    history = deposit_history(
-        snaps, scene.wall_distance, scene.bonding_zone, scene.particle_density
-    )
+    history = deposit_history(snaps, scene.geometry, scene.bonding_zone, scene.particle_density)
     balance = mass_balance(snaps, history.mass, run.events, scene.particle_density, scene.mass_rate)
     window = run.window
     inside = window.contains(history.times)

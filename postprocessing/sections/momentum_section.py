@@ -45,7 +45,7 @@ def momentum_section(run: RunData, out: Path) -> Section:
             f"written: {', '.join(solution_times(run.path))}"
         )
     scene = run.scene
-    planes = [*MOMENTUM_PLANES, scene.wall_distance - run.options.near_wall_distance]
+    planes = [*MOMENTUM_PLANES, scene.geometry.near_wall_start(run.options.near_wall_distance)]
     planes = sorted(x for x in set(planes) if 0.0 < x < scene.wall_distance)
     snaps = window.snapshots(run.snapshots)
     budget = momentum_budget(

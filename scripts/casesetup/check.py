@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from casesetup.errors import ParameterError
+from casesetup.nozzle import nozzle_geometry
 from casesetup.parameters import CaseParameters, Value, load_parameters
 
 # Above this exit Mach number the incompressible air model's density error,
@@ -453,11 +454,9 @@ def exit_mach(params: CaseParameters) -> float:
     ``geometry/mixingDiameter`` and D3 = ``geometry/outletDiameter``: the mean velocity
     in the exit plane (the centreline is a few per cent faster).
     """
-    d1 = params.scalar("geometry/mixingDiameter", gt=0)
-    d3 = params.scalar("geometry/outletDiameter", gt=0)
     return (
         params.scalar("air/inletVelocity", gt=0)
-        * (d1 / d3) ** 2
+        * nozzle_geometry(params, need_wall=False).area_ratio
         / params.scalar("air/speedOfSound", gt=0)
     )
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from casesetup.errors import ParameterError
+from casesetup.nozzle import nozzle_geometry
 from casesetup.parameters import CaseParameters
 
 # A CFD step counts as a whole number of DEM steps within this relative tolerance.
@@ -83,10 +84,7 @@ def check_coupling(params: CaseParameters) -> CouplingCheck:
             f"{params.word('mesh/level')})"
         )
 
-    area_ratio = (
-        params.scalar("geometry/mixingDiameter", gt=0)
-        / params.scalar("geometry/outletDiameter", gt=0)
-    ) ** 2
+    area_ratio = nozzle_geometry(params, need_wall=False).area_ratio
     exit_speed = params.scalar("air/inletVelocity", gt=0) * area_ratio
     first_courant = exit_speed * steps * dem_dt / nozzle_cell
     if first_courant > max_courant:

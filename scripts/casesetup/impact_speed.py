@@ -35,6 +35,7 @@ from dataclasses import dataclass
 from casesetup import contact_theory as ct
 from casesetup.insertion import insertion_plan
 from casesetup.parameters import CaseParameters
+from casesetup.scene import scene_from_parameters
 
 PROFILE_PEAK = 8 * 15 / (2 * 7**2)  # u_max / u_mean of the 1/7 power-law pipe profile
 CD_CAP = 0.44  # Newton regime of the drag law (SPEC section 5)
@@ -107,11 +108,10 @@ def drag_limited_speed(
 def impact_speed_bound(params: CaseParameters) -> ImpactSpeedBound:
     """The bound of the case's highest particle speed (module docstring)."""
     inlet = params.scalar("air/inletVelocity", gt=0)
-    d1 = params.scalar("geometry/mixingDiameter", gt=0)
-    d3 = params.scalar("geometry/outletDiameter", gt=0)
-    air_speed = PROFILE_PEAK * inlet * (d1 / d3) ** 2
+    scene = scene_from_parameters(params)
+    air_speed = PROFILE_PEAK * inlet * scene.nozzle.area_ratio
     plan = insertion_plan(params)
-    path = -plan.inlet_x + params.scalar("geometry/wallDistance", gt=0)
+    path = float(scene.distance_to_wall(scene.inlet_x))
     d_min = min(params.vector("particles/diameters", 5))
     drag = drag_limited_speed(
         d_min,

@@ -23,11 +23,11 @@ through the narrowest nozzle section, mass fractions that do not sum to 1, or a
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from casesetup import contact_theory as ct
 from casesetup.errors import ParameterError
+from casesetup.nozzle import nozzle_geometry
 from casesetup.parameters import CaseParameters
 
 # Volume fraction of random close packing of equal spheres (Scott & Kilgour 1969).
@@ -130,32 +130,25 @@ def insertion_plan(params: CaseParameters) -> InsertionPlan:
             f"{params.source}: parameter particles/maxInletSolidFraction = {phi_max:g} is above "
             f"random close packing ({RANDOM_CLOSE_PACKING}): no insertion can reach it"
         )
-    d1 = params.scalar("geometry/mixingDiameter", gt=0)
-    d3 = params.scalar("geometry/outletDiameter", gt=0)
+    nozzle = nozzle_geometry(params, need_wall=False)
     d_max = max(diameters)
-    narrowest = min(d1, d3)
+    narrowest = min(nozzle.mixing_diameter, nozzle.outlet_diameter)
     if d_max >= narrowest:
         raise ParameterError(
             f"{params.source}: the largest particle (particles/diameters: {d_max * 1e3:g} mm) "
             f"does not fit through the narrowest nozzle section "
             f"(geometry/mixingDiameter, geometry/outletDiameter: {narrowest * 1e3:g} mm)"
         )
-    inlet_x = -(
-        params.scalar("geometry/mixingLength", gt=0)
-        + params.scalar("geometry/contractionLength", ge=0)
-        + params.scalar("geometry/accelerationLength", gt=0)
-    )
-
-    area = math.pi * d1**2 / 4
+    area = nozzle.inlet_area
     pumping = mass_rate / (rho * area)
     velocity = max(pumping, mass_rate / (rho * area * phi_max))
     solid_fraction = mass_rate / (rho * area * velocity)
     masses = [ct.sphere_mass(d, rho) for d in diameters]
     rates = tuple(mass_rate * f / m for f, m in zip(fractions, masses, strict=True))
     return InsertionPlan(
-        inlet_diameter=d1,
+        inlet_diameter=nozzle.mixing_diameter,
         inlet_area=area,
-        inlet_x=inlet_x,
+        inlet_x=nozzle.inlet_x,
         mass_rate=mass_rate,
         pumping_velocity=pumping,
         velocity=velocity,

@@ -1,4 +1,6 @@
-"""The three-section nozzle of seed 001 (Fig. 1) and its closed-form measures.
+"""The three-section nozzle of seed 001 (Fig. 1), read from ``caseParameters``, and its
+closed-form measures: what the mesh, the DEM insertion, the checks and the air metrics
+ask instead of recomputing inlet position, areas or ratios.
 
 Coordinates: nozzle axis along +x, exit plane at x = 0, inlet at x = -length.
 The inner profile is a mixing cylinder (diameter D1, length L1), a cone from D1 to D3
@@ -12,6 +14,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from casesetup.errors import ParameterError
+from casesetup.parameters import CaseParameters
 
 # Stations closer than this along x are one station [m].
 STATION_TOLERANCE = 1e-9
@@ -61,6 +66,11 @@ class NozzleGeometry:
         return math.pi * self.outlet_diameter**2 / 4
 
     @property
+    def area_ratio(self) -> float:
+        """Inlet over exit cross-section (D1/D3)^2: the mean exit speed over the inlet's."""
+        return self.inlet_area / self.outlet_area
+
+    @property
     def internal_volume(self) -> float:
         """Volume inside the nozzle: two cylinders and a frustum [m3].
 
@@ -105,3 +115,36 @@ class NozzleGeometry:
     def outer_radius(self, x: float | np.ndarray) -> np.ndarray:
         """Outer radius of the nozzle body at ``x``."""
         return self.inner_radius(x) + self.wall_thickness
+
+
+def nozzle_geometry(params: CaseParameters, need_wall: bool = True) -> NozzleGeometry:
+    """Read and check the nozzle's dimensions (``geometry`` section).
+
+    ``need_wall`` is False for scenes without the nozzle body (only its inside is meshed).
+    """
+    length = {
+        key: params.scalar(f"geometry/{key}", gt=0)
+        for key in (
+            "mixingDiameter",
+            "mixingLength",
+            "contractionLength",
+            "outletDiameter",
+            "accelerationLength",
+        )
+    }
+    if length["outletDiameter"] > length["mixingDiameter"]:
+        raise ParameterError(
+            f"{params.source}: parameter geometry/outletDiameter = "
+            f"{length['outletDiameter']:g} must be "
+            f"<= geometry/mixingDiameter = {length['mixingDiameter']:g} "
+            "(the contraction section narrows the nozzle)",
+        )
+    wall = params.scalar("geometry/wallThickness", gt=0) if need_wall else 0.0
+    return NozzleGeometry(
+        mixing_diameter=length["mixingDiameter"],
+        mixing_length=length["mixingLength"],
+        contraction_length=length["contractionLength"],
+        outlet_diameter=length["outletDiameter"],
+        acceleration_length=length["accelerationLength"],
+        wall_thickness=wall,
+    )
