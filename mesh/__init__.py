@@ -5,11 +5,11 @@ It feeds the CFD mesh (``constant/polyMesh`` through gmshToFoam) and the DEM wal
 ``python -m mesh CASE_DIR [--level quick|coarse|medium|fine] [--scene full|nozzle|freeJet]``.
 """
 
+from casesetup.mesh_spec import LEVELS, SCENES, MeshSpec, nozzle_geometry, read_spec
 from casesetup.nozzle import NozzleGeometry
 
 from mesh.build import MeshResult, build_mesh
 from mesh.errors import MeshError
-from mesh.spec import LEVELS, SCENES, MeshSpec, nozzle_geometry, read_spec
 
 __all__ = [
     "LEVELS",

@@ -13,10 +13,10 @@ import sys
 from pathlib import Path
 
 from casesetup import ParameterError
+from casesetup.mesh_spec import LEVELS, SCENES
 
 from mesh.build import build_mesh
 from mesh.errors import MeshError
-from mesh.spec import LEVELS, SCENES
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -17,8 +17,9 @@ import tempfile
 from datetime import date
 from pathlib import Path
 
+from casesetup.mesh_spec import LEVELS, SCENES
+
 from mesh.build import MeshResult, build_mesh
-from mesh.spec import LEVELS, SCENES
 
 ROOT = Path(__file__).resolve().parents[1]
 BEGIN, END = "<!-- benchmark:begin -->", "<!-- benchmark:end -->"

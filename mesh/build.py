@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from casesetup import load_parameters
+from casesetup.mesh_spec import MeshSpec, read_spec
 
 from mesh import foam
 from mesh.courant import (
@@ -27,7 +28,6 @@ from mesh.courant import (
 )
 from mesh.errors import MeshError
 from mesh.generate import GmshOutput, run_gmsh
-from mesh.spec import MeshSpec, read_spec
 from mesh.stitch import stitch_split_faces
 from mesh.stl import facet_areas, write_stl
 

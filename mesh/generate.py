@@ -9,12 +9,12 @@ from pathlib import Path
 
 import gmsh
 import numpy as np
+from casesetup.mesh_spec import MeshSpec
 
 from mesh.errors import MeshError
 from mesh.model import SceneModel
 from mesh.scene_box import build_full, build_nozzle
 from mesh.scene_wedge import build_free_jet
-from mesh.spec import MeshSpec
 from mesh.split import triangulate_surfaces
 from mesh.stl import surface_triangles
 

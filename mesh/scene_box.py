@@ -16,12 +16,12 @@ import itertools
 import math
 
 import gmsh
+from casesetup.mesh_spec import MeshSpec
 from casesetup.nozzle import STATION_TOLERANCE
 
 from mesh.jetcore import JetCore, Ring, build_jet_core, mantle_cell_size
 from mesh.model import SceneModel
 from mesh.ogrid import OGrid, build_ogrid, circle_arcs, ring_points
-from mesh.spec import MeshSpec
 
 # Samples per parametric direction of each surface for the distance field: the
 # largest nozzle surface (0.3 m long) is then sampled every 3 mm or finer.

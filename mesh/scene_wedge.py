@@ -16,9 +16,9 @@ from __future__ import annotations
 import math
 
 import gmsh
+from casesetup.mesh_spec import MeshSpec
 
 from mesh.model import SceneModel
-from mesh.spec import MeshSpec
 
 FRONTAL_DELAUNAY_QUADS = 8  # gmsh 2-D algorithm that leaves right triangles to pair up
 

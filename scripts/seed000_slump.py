@@ -51,9 +51,9 @@ from pathlib import Path
 
 from casesetup import load_parameters, set_parameters
 from casesetup.shooting.slump import scene_case
-from casesetup.slump import RESULT_FILE
 
 from postprocessing.atomic import write_atomically
+from postprocessing.slump import RESULT_FILE
 
 ROOT = Path(__file__).resolve().parents[1]
 CASE = ROOT / "cases" / "mortarAggregateSlump"

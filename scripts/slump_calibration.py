@@ -67,9 +67,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 from casesetup import load_parameters, set_parameters  # noqa: E402
-from casesetup.slump import RESULT_FILE, read_dump, slump_scene  # noqa: E402
+from casesetup.slump import slump_scene  # noqa: E402
 
 from postprocessing.atomic import write_atomically  # noqa: E402
+from postprocessing.slump import RESULT_FILE, read_dump  # noqa: E402
 
 CASE = ROOT / "cases" / "slumpTest"
 SEED_SLUMP, SEED_SPREAD = 0.121, 0.267  # seed 001 section 3.4 [m]

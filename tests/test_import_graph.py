@@ -13,11 +13,9 @@ Checked:
 - the bottom layer (``BOTTOM``) imports only the standard library, third-party packages
   and other bottom modules: everything else may build on it, it builds on nothing;
 - above it the packages are ordered (``LAYERS``): no module imports a higher layer's
-  module. With the bottom modules apart, this holds today without exceptions; the package
-  cycle mesh <-> casesetup is casesetup holding two layers, until issue 17 splits it.
-
-``KNOWN_EDGES`` are edges that close a cycle today and wait for issue 17's moves; each
-must still exist (remove it once fixed), and any other cycle fails.
+  module. There are no exceptions: the run checks read the mesh *specification*
+  (``casesetup.mesh_spec``, parameters only), not the gmsh model, and the slump
+  measurement is post-processing (``postprocessing.slump``).
 """
 
 from __future__ import annotations
@@ -46,21 +44,9 @@ BOTTOM = frozenset(
 )
 
 # The layers above the bottom, lowest first: a module imports from its own layer and
-# lower ones only. casesetup's checks read the mesh spec, so casesetup (less its bottom
-# modules) sits above mesh; the run ledger is read by the report.
-LAYERS = ("mesh", "casesetup", "runcontrol", "postprocessing", "studies")
-
-# Edges that close a package cycle today, each until issue 17 moves the checks out of
-# casesetup (issue 16's files, being edited in this session): mesh builds on the case
-# parameters (casesetup), and casesetup's run checks read the mesh spec (cell sizes).
-KNOWN_EDGES = frozenset(
-    {
-        # issue 17: `casesetup check` (the run checks) belongs above mesh, not in casesetup.
-        ("casesetup.check", "mesh"),
-        # issue 17: the coupling checks (cell size against particle size) likewise.
-        ("casesetup.coupling_checks", "mesh"),
-    }
-)
+# lower ones only. The case set-up (parameters, their checks, the mesh specification,
+# the DEM variables) is what the mesh builds from; the run ledger is read by the report.
+LAYERS = ("casesetup", "mesh", "runcontrol", "postprocessing", "studies")
 
 
 def module_files(packages: dict[str, Path]) -> dict[str, Path]:
@@ -161,18 +147,9 @@ def _describe(component: list[str], edges: dict[str, set[str]]) -> str:
 
 
 @pytest.fixture(scope="module")
-def project_edges() -> dict[str, set[str]]:
-    """Every import edge of the project's modules, the known exceptions included."""
+def graph() -> dict[str, set[str]]:
+    """Every import edge of the project's modules."""
     return import_edges(module_files(python_packages()))
-
-
-@pytest.fixture(scope="module")
-def graph(project_edges: dict[str, set[str]]) -> dict[str, set[str]]:
-    """The import edges less ``KNOWN_EDGES``."""
-    return {
-        module: {t for t in targets if (module, t) not in KNOWN_EDGES}
-        for module, targets in project_edges.items()
-    }
 
 
 def test_the_walker_sees_imports_and_cycles(tmp_path: Path) -> None:
@@ -196,15 +173,9 @@ def test_the_walker_sees_imports_and_cycles(tmp_path: Path) -> None:
 
 def test_the_walker_finds_the_project_imports(graph: dict[str, set[str]]) -> None:
     # Edges that exist today and are not cycles: the graph is read, not empty.
-    assert "casesetup" in graph["mesh.spec"]
+    assert "casesetup.mesh_spec" in graph["mesh.build"]
     assert "casesetup.dem_derived" in graph["casesetup.liggghts_variables"]
     assert "casesetup.atomic" in graph["casesetup.liggghts_variables"]
-
-
-def test_known_exceptions_still_exist(project_edges: dict[str, set[str]]) -> None:
-    # An exception that no longer exists must go (else it would hide a new cycle).
-    stale = [p for p in sorted(KNOWN_EDGES) if p[1] not in project_edges.get(p[0], set())]
-    assert not stale, f"KNOWN_EDGES no longer in the code, remove them: {stale}"
 
 
 def test_no_package_cycle(graph: dict[str, set[str]]) -> None:
@@ -240,11 +211,11 @@ def _layer(module: str) -> int:
     return -1 if module in BOTTOM else LAYERS.index(module.split(".")[0])
 
 
-def test_layers_are_ordered(project_edges: dict[str, set[str]]) -> None:
+def test_layers_are_ordered(graph: dict[str, set[str]]) -> None:
     assert set(LAYERS) == set(python_packages()), "every package needs its place in LAYERS"
     upward = [
         f"{module} -> {target}"
-        for module, targets in sorted(project_edges.items())
+        for module, targets in sorted(graph.items())
         for target in sorted(targets)
         if _layer(target) > _layer(module)
     ]

@@ -19,9 +19,11 @@ import numpy as np
 import pytest
 from casesetup import load_parameters
 from casesetup.errors import ParameterError
-from casesetup.slump import SlumpScene, derived_variables, measure, read_dump, slump_scene
+from casesetup.slump import SlumpScene, derived_variables, slump_scene
 from conftest import run
 from foamlib import FoamFile
+
+from postprocessing.slump import measure, read_dump
 
 SCENE = SlumpScene(
     level="full",

@@ -18,8 +18,9 @@ check-coupling CASE_DIR
     mesh level and the Courant number (:mod:`casesetup.coupling_checks`).
 slump-geometry CASE_DIR
     Write the slump test's cone and floor, ``constant/geometry/{cone,floor}.stl``.
-slump-report CASE_DIR
-    Measure slump and spread of a finished slump run; write ``CASE_DIR/slumpResult.json``.
+
+The slump and spread of a finished slump run are measured by ``python -m
+postprocessing.slump CASE_DIR`` (a measurement, so post-processing).
 """
 
 from __future__ import annotations
@@ -57,7 +58,6 @@ def main(argv: list[str] | None = None) -> int:
     for name, text in (
         ("check-coupling", "check the cfdDem settings of a coupled case"),
         ("slump-geometry", "write the slump test's cone and floor STL"),
-        ("slump-report", "measure slump and spread, write slumpResult.json"),
     ):
         sub.add_parser(name, help=text).add_argument("case", type=Path)
     args = parser.parse_args(argv)
@@ -88,13 +88,6 @@ def main(argv: list[str] | None = None) -> int:
         elif args.command == "slump-geometry":
             for path in slump.write_geometry(params, args.case):
                 print(f"wrote {path}")
-        elif args.command == "slump-report":
-            result = slump.report(params, args.case)
-            print(
-                f"slump {result.slump * 1e3:.1f} mm, spread {result.spread * 1e3:.1f} mm "
-                f"(cone {result.coneHeight * 1e3:g} mm high, level {result.level}); "
-                f"wrote {args.case / slump.RESULT_FILE}"
-            )
     except TimestepError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_UNSAFE_STEP

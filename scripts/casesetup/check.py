@@ -532,7 +532,7 @@ def _check_guard(params: CaseParameters, report: CheckReport) -> None:
 def _check_spray(params: CaseParameters, report: CheckReport) -> None:
     """The nozzle, the insertion and the mesh of a spray scene (coupled or DEM-only)."""
     from casesetup.insertion import insertion_plan
-    from mesh import read_spec
+    from casesetup.mesh_spec import read_spec
 
     spec = read_spec(params)
     plan = insertion_plan(params)
@@ -643,7 +643,7 @@ def check_case(case: str | Path, run: str, n_ranks: int = 1) -> CheckReport:
         _check_smoke_particles(params)
         whole_dem_steps(params, "cfd/deltaT", params.scalar("dem/timeStep"))
     if run == "air":
-        from mesh import read_spec
+        from casesetup.mesh_spec import read_spec
 
         read_spec(params)
     if run == "coupled":

@@ -64,7 +64,7 @@ def whole_dem_steps(params: CaseParameters, name: str, dem_dt: float) -> int:
 
 def check_coupling(params: CaseParameters) -> CouplingCheck:
     """Refuse unsafe coupling settings with a message naming parameter, value and limit."""
-    from mesh import read_spec
+    from casesetup.mesh_spec import read_spec
 
     dem_dt = params.scalar("dem/timeStep", gt=0)
     steps = whole_dem_steps(params, "cfdDem/deltaT", dem_dt)

@@ -11,10 +11,10 @@ prepare CASE_DIR
 slump-prepare CASE_DIR
     The slump test of the scene's concrete (:mod:`.slump`): check the step, then write
     the LIGGGHTS variables, contact tables, particle templates, cone and floor.
-slump-report CASE_DIR
-    Measure slump and spread of a finished slump run; write ``slumpResult.json``.
 slump-scene CASE_DIR
     Print the scene case whose concrete the slump case tests (``concrete/scene``).
+
+Slump and spread of the finished run: ``python -m postprocessing.slump CASE_DIR``.
 """
 
 from __future__ import annotations
@@ -30,7 +30,6 @@ from casesetup.shooting.contacts import check_time_step, contact_tables
 from casesetup.shooting.particles import write_particles
 from casesetup.shooting.plan import shooting_plan
 from casesetup.shooting.slump import prepare as prepare_slump
-from casesetup.shooting.slump import report as slump_report
 from casesetup.shooting.slump import scene_case
 
 EXIT_BAD_INPUT = 2
@@ -44,7 +43,6 @@ def main(argv: list[str] | None = None) -> int:
         ("check", "print the shooting plan and check the time step"),
         ("prepare", "check, then write the contact tables and the particle data files"),
         ("slump-prepare", "slump test of the scene's concrete: check, write the inputs"),
-        ("slump-report", "measure slump and spread, write slumpResult.json"),
         ("slump-scene", "print the scene case whose concrete the slump case tests"),
     ):
         sub.add_parser(name, help=text).add_argument("case", type=Path)
@@ -78,13 +76,6 @@ def main(argv: list[str] | None = None) -> int:
 def _slump(command: str, params: CaseParameters, case: Path) -> int:
     if command == "slump-scene":
         print(scene_case(params))
-        return 0
-    if command == "slump-report":
-        result = slump_report(params, case)
-        print(
-            f"slump {result.slump * 1e3:.1f} mm, spread {result.spread * 1e3:.1f} mm "
-            f"(cone {result.coneHeight * 1e3:g} mm high, level {result.level})"
-        )
         return 0
     check, files = prepare_slump(params, case)
     print(check.report())

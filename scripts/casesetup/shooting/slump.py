@@ -177,8 +177,3 @@ def prepare(params: CaseParameters, case: Path) -> tuple[StepCheck, list[Path]]:
     write_atomic(files[2], header + particle_templates(merged))
     files += slump.write_geometry(cone_view(merged), case)
     return check, files
-
-
-def report(params: CaseParameters, case: Path) -> slump.SlumpResult:
-    """Slump and spread of the finished run (:func:`casesetup.slump.report`)."""
-    return slump.report(cone_view(slump_parameters(params)), case)

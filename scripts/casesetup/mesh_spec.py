@@ -2,7 +2,9 @@
 
 Every value is checked here, before gmsh starts, so bad input is refused with a
 message naming the parameter, its value and the limit (``casesetup.ParameterError``).
-Each scene reads only the parameters it uses (see docs/mesh.md).
+Each scene reads only the parameters it uses (see docs/mesh.md). It is a parameter
+reading, without gmsh, so it sits in casesetup: the run checks (`casesetup.check`,
+`casesetup.coupling_checks`) read the cell sizes from it, and `mesh` builds from it.
 """
 
 from __future__ import annotations
