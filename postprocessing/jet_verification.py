@@ -29,14 +29,10 @@ from typing import Any
 import numpy as np
 from casesetup import ParameterError, load_parameters
 
-from postprocessing.air import (
-    EXIT_OFFSET,
-    FoamFields,
-    _json_safe,
-    air_scene,
-    csv_text,
-    open_fields,
-)
+from postprocessing.air.fields import FoamFields, open_fields
+from postprocessing.air.metrics import EXIT_OFFSET, json_safe
+from postprocessing.air.output import csv_text
+from postprocessing.air.scene import air_scene
 from postprocessing.atomic import write_atomically
 from postprocessing.errors import CorruptInputError, PostprocessingError, RunDirectoryError
 
@@ -182,8 +178,8 @@ class JetVerification:
 
     def to_dict(self) -> dict[str, Any]:
         """Plain JSON-ready dictionary, with the literature comparison."""
-        data = _json_safe(asdict(self))
-        data["comparison"] = _json_safe(compare_with_literature(self))
+        data = json_safe(asdict(self))
+        data["comparison"] = json_safe(compare_with_literature(self))
         return data
 
 

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from postprocessing.air import open_fields, solution_times
+from postprocessing.air.fields import open_fields, solution_times
 from postprocessing.particles import JetPopulation
 from postprocessing.sizes import particle_mass
 from postprocessing.snapshots import ParticleSnapshot

@@ -67,7 +67,7 @@ def source_state() -> dict[str, str]:
     def git(*args: str) -> subprocess.CompletedProcess:
         return subprocess.run(["git", "-C", str(ROOT), *args], capture_output=True, text=True)
 
-    paths = ["mesh", "cases/common/air", "postprocessing/air.py"]
+    paths = ["mesh", "cases/common/air", "postprocessing/air"]
     dirty = git("status", "--porcelain", "--", *paths).stdout.rstrip("\n")
     return {
         "commit": git("rev-parse", "--short", "HEAD").stdout.strip(),

@@ -34,6 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from postprocessing.atomic import write_atomically
+from postprocessing.coupling_log import read_coupling_log
 
 PARTS = (
     "UEqn",
@@ -59,17 +60,6 @@ SOLVES = ("U", "P", "Turbulence", "Smoothing")
 
 def _capitalised(name: str) -> str:
     return name[0].upper() + name[1:]
-
-
-def read_coupling_log(run: Path) -> dict[str, np.ndarray]:
-    """Columns of a run's ``coupling.dat`` by name (the header line names them)."""
-    path = run / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat"
-    with path.open() as f:
-        names = f.readline().lstrip("#").split()
-    data = np.loadtxt(path, ndmin=2)
-    if data.shape[1] != len(names):
-        raise ValueError(f"{path}: {data.shape[1]} columns but the header names {len(names)}")
-    return {name: data[:, k] for k, name in enumerate(names)}
 
 
 def profile(run: Path, t_from: float = 0.0, t_to: float = float("inf")) -> dict:

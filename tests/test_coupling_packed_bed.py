@@ -31,16 +31,14 @@ from casesetup import load_parameters
 from conftest import TEST_CASES, run, set_parameters
 from foamlib import FoamCase
 
+from postprocessing.coupling_log import read_coupling_log
+
 
 def wen_yu_k(d: float, alpha: float, slip: float, rho: float, mu: float) -> float:
     re = rho * d * slip / mu
     are = alpha * re
     cd = 24.0 / are * (1 + 0.15 * are**0.687) if are < 1000 else 0.44
     return 0.75 * cd * rho * slip * (math.pi * d**2 / 6) * alpha**-1.65
-
-
-def coupling_log(case) -> np.ndarray:
-    return np.loadtxt(case / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat")
 
 
 def bed_gradient(case) -> float:
@@ -75,9 +73,7 @@ def test_bed_pressure_drop_follows_drag_law(case_copy, superficial_velocity: flo
     measured = bed_gradient(case)
     assert abs(measured / expected - 1) < 0.05, f"alpha Re = {alpha_re:.0f}"
 
-    log = coupling_log(case)
-    momentum_error = log[:, 14]
-    assert momentum_error.max() < 1e-12
+    assert read_coupling_log(case)["momentumError"].max() < 1e-12
 
 
 def test_bed_serial_and_np2_agree(case_copy, tmp_path) -> None:
@@ -88,8 +84,8 @@ def test_bed_serial_and_np2_agree(case_copy, tmp_path) -> None:
     run(["reconstructPar", "-latestTime"], parallel)
     assert "2 by 1 by 1 MPI processor grid" in (parallel / "log.liggghts").read_text()
 
-    a, b = coupling_log(serial), coupling_log(parallel)
-    assert b[:, 14].max() < 1e-12, "momentum bookkeeping at np 2"
+    a, b = read_coupling_log(serial), read_coupling_log(parallel)
+    assert b["momentumError"].max() < 1e-12, "momentum bookkeeping at np 2"
     # Particle drag summed over ranks: same to solver tolerance (1e-8 relative).
-    assert np.allclose(a[:, 8], b[:, 8], rtol=1e-6, atol=0)
+    assert np.allclose(a["particleDragX"], b["particleDragX"], rtol=1e-6, atol=0)
     assert bed_gradient(parallel) == pytest.approx(bed_gradient(serial), rel=1e-6)

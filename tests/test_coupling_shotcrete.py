@@ -31,6 +31,8 @@ from casesetup import load_parameters
 from conftest import CASES, copy_case, run, set_parameters
 from support import html_references, run_cli
 
+from postprocessing.coupling_log import read_coupling_log
+
 END_TIME = 0.005  # [s]
 
 
@@ -48,8 +50,9 @@ def runs(tmp_path_factory):
     return out
 
 
-def coupling_log(case) -> np.ndarray:
-    return np.loadtxt(case / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat")
+def particle_drag(log: dict[str, np.ndarray]) -> np.ndarray:
+    """|particle drag| of the last step [N]."""
+    return np.linalg.norm([log[f"particleDrag{c}"][-1] for c in "XYZ"])
 
 
 @pytest.mark.parametrize("mode", ["serial", "parallel"])
@@ -73,9 +76,10 @@ def test_run_ends_cleanly_with_complete_outputs(runs, mode: str) -> None:
 @pytest.mark.parametrize("mode", ["serial", "parallel"])
 def test_momentum_and_mass_bookkeeping(runs, mode: str) -> None:
     case = runs[mode]
-    log = coupling_log(case)
-    assert log[:, 14].max() < 1e-12, "drag on particles = - integral of the air's source"
-    assert log[-1, 1] > 0 and log[-1, 4] < log[-1, 1], "some particles are in the air"
+    log = read_coupling_log(case)
+    assert log["momentumError"].max() < 1e-12, "drag on particles = - integral of the air's source"
+    n, outside = log["nParticles"][-1], log["nOutsideFluid"][-1]
+    assert n > 0 and outside < n, "some particles are in the air"
 
     balance = np.loadtxt(case / "DEM" / "post" / "massBalance.dat", ndmin=2)
     inserted, in_domain, left = balance[:, 1], balance[:, 2], balance[:, 3]
@@ -114,10 +118,10 @@ def test_particles_accelerated_by_the_air(runs) -> None:
 
 
 def test_parallel_agrees_with_serial(runs) -> None:
-    a, b = coupling_log(runs["serial"]), coupling_log(runs["parallel"])
-    assert a[-1, 3] == pytest.approx(b[-1, 3], rel=1e-9), "inserted mass"
-    drag_a, drag_b = np.linalg.norm(a[-1, 8:11]), np.linalg.norm(b[-1, 8:11])
-    assert drag_b == pytest.approx(drag_a, rel=0.10)
+    a, b = read_coupling_log(runs["serial"]), read_coupling_log(runs["parallel"])
+    inserted = a["insertedMass"][-1]
+    assert inserted == pytest.approx(b["insertedMass"][-1], rel=1e-9), "inserted mass"
+    assert particle_drag(b) == pytest.approx(particle_drag(a), rel=0.10)
 
 
 @pytest.mark.parametrize("mode", ["serial", "parallel"])

@@ -24,6 +24,8 @@ import pytest
 from conftest import TEST_CASES, run, set_parameters
 from scipy.optimize import brentq
 
+from postprocessing.coupling_log import read_coupling_log
+
 RHO_F = 1.225
 MU = 1.7894e-5
 RHO_P = 2100.0
@@ -163,14 +165,12 @@ def test_coupling_interval_lands_on_write_times(case_copy) -> None:
         },
     )
     run(["./Allrun"], case)
-    log = np.loadtxt(case / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat", ndmin=2)
-    names = (case / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat").open().readline()
-    col = {name: k for k, name in enumerate(names.lstrip("#").split())}
-    delta_t, n_dem = log[:, col["deltaT"]], log[:, col["nDemSteps"]]
+    log = read_coupling_log(case)
+    delta_t, n_dem = log["deltaT"], log["nDemSteps"]
     assert np.max(np.abs(delta_t - n_dem * dt_dem)) < 1e-15
     assert n_dem.max() == 7
     assert n_dem.sum() == 500, "DEM steps in 0.05 s"
-    assert log[-1, 0] == pytest.approx(0.05, abs=1e-15)
+    assert log["time"][-1] == pytest.approx(0.05, abs=1e-15)
     written = sorted(float(p.name) for p in case.iterdir() if p.name[0].isdigit() and p.is_dir())
     assert written == pytest.approx([0.0, 0.01, 0.02, 0.03, 0.04, 0.05], abs=1e-15)
     rows = [line.split() for line in (case / "log.liggghts").read_text().splitlines()]

@@ -30,6 +30,8 @@ from casesetup import load_parameters
 from conftest import CASES, TEST_CASES, copy_case, run, set_parameters
 from foamlib import FoamCase
 
+from postprocessing.coupling_log import read_coupling_log
+
 GRADING = 10  # wall cell / middle cell size, each direction
 
 
@@ -47,9 +49,9 @@ def solid_fraction(where: Path, tolerance: float) -> tuple[np.ndarray, np.ndarra
     latest = FoamCase(case)[-1]
     solid = 1 - np.asarray(latest["voidFraction"].internal_field)
     volumes = np.asarray(latest["V"].internal_field)
-    log = np.loadtxt(case / "postProcessing" / "cfdDemCoupling" / "0" / "coupling.dat", ndmin=2)
+    n_particles = read_coupling_log(case)["nParticles"][-1]
     d = load_parameters(case).scalar("dem/diameter")
-    return solid, volumes, log[-1, 1] * math.pi * d**3 / 6
+    return solid, volumes, n_particles * math.pi * d**3 / 6
 
 
 @pytest.fixture(scope="module")

@@ -7,7 +7,7 @@ from pathlib import Path
 from casesetup import ParameterError
 
 from postprocessing import figures
-from postprocessing.air import solution_times
+from postprocessing.air.fields import solution_times
 from postprocessing.momentum import (
     MOMENTUM_PLANES,
     SLAB_THICKNESS,
