@@ -20,6 +20,7 @@ from typing import Any
 from postprocessing import figures
 from postprocessing.errors import CorruptInputError
 from postprocessing.report import REPORT_DIR, REPORT_FORMAT, build_report
+from postprocessing.schema import metric_columns
 from postprocessing.sections import write_csv
 
 WALL_DISTANCE = "geometry/wallDistance"
@@ -73,32 +74,17 @@ def _get(data: dict[str, Any], *keys: str | int) -> Any:
 
 
 def comparison_row(metrics: dict[str, Any], varying: Sequence[str]) -> dict[str, Any]:
-    """The headline metrics of one run (keys of docs/report.md, section "Comparison")."""
+    """The headline metrics of one run (keys of docs/report.md, section "Comparison"):
+    the varying parameters, the wall distance, and each metric the schema gives an
+    ``x-column`` (``postprocessing/metrics.schema.json``)."""
     params = metrics.get("caseParameters") or {}
     row: dict[str, Any] = {
         "run": _get(metrics, "run", "name"),
         "directory": _get(metrics, "run", "directory"),
     }
     row.update({name: params.get(name) for name in varying})
-    row.update(
-        {
-            "wallDistance": params.get(WALL_DISTANCE),
-            "nProcs": _get(metrics, "run", "nProcs"),
-            "wallTime": _get(metrics, "run", "wallTime"),
-            "endTime": _get(metrics, "run", "endTime"),
-            "timeToSteadyJet": _get(metrics, "particles", "timeToSteadyJet"),
-            "diffusionHalfAngleSmall": _get(
-                metrics, "particles", "diffusion", "small", "halfAngle"
-            ),
-            "diffusionHalfAngleLarge": _get(
-                metrics, "particles", "diffusion", "large", "halfAngle"
-            ),
-            "jetDeflection": _get(metrics, "particles", "jet", "deflection"),
-            "wallToParticleRatio": _get(metrics, "collisions", "wallToParticleRatio"),
-            "reboundRatio": _get(metrics, "rebound", "ratio"),
-            "depositThickness": _get(metrics, "deposit", "thickness"),
-        }
-    )
+    row["wallDistance"] = params.get(WALL_DISTANCE)
+    row.update({column: _get(metrics, *keys) for column, keys in metric_columns().items()})
     for entry in _get(metrics, "particles", "byClass") or []:
         row[f"peakMeanSpeedAlongX_{entry['diameter'] * 1e3:g}mm"] = entry["peakMeanSpeedAlongX"]
     for entry in _get(metrics, "rebound", "byClass") or []:

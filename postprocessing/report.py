@@ -26,6 +26,7 @@ from postprocessing.html import write_index
 from postprocessing.reference import PAPER
 from postprocessing.rundata import ReportOptions, RunData
 from postprocessing.runstatus import RunStatus, run_status
+from postprocessing.schema import check_metrics
 from postprocessing.sections import SECTIONS, Section, SkipSection, run_section
 
 REPORT_FORMAT = "shotcrete-report"
@@ -98,9 +99,10 @@ def build_report(run_dir: str | Path, options: ReportOptions | None = None) -> R
     Raises
     ------
     postprocessing.PostprocessingError
-        The directory holds no run, an input file is missing or corrupt, or the
-        requested window does not fit the run (the message names it). Nothing under
-        ``report/`` is changed then.
+        The directory holds no run, an input file is missing or corrupt, the
+        requested window does not fit the run, or a metric fails the schema
+        (``postprocessing/metrics.schema.json``; `postprocessing.schema.MetricsSchemaError`);
+        the message names it. Nothing under ``report/`` is changed then.
     """
     start = time.perf_counter()
     run = RunData(run_dir, options or ReportOptions())
@@ -121,7 +123,8 @@ def build_report(run_dir: str | Path, options: ReportOptions | None = None) -> R
         if not status.complete:
             title += " (INCOMPLETE RUN)"
         write_index(scratch / "index.html", title, sections, skipped, warnings)
-        metrics = _metrics(run, sections, skipped, warnings, status)
+        metrics = _json_safe(_metrics(run, sections, skipped, warnings, status))
+        check_metrics(metrics, run.path / REPORT_DIR / "metrics.json")
         _write_json(scratch / "metrics.json", metrics)
         _publish(scratch, run.path / REPORT_DIR)
     except BaseException:

@@ -87,8 +87,13 @@ def test_every_package_module_is_installed(installed: tuple[Path, list[Path]]) -
         )
         installed_dir = Path(where.strip()).parent
         assert installed_dir.is_relative_to(venv), f"{package.name} imported from {where}"
-        tree = {p.relative_to(package) for p in package.rglob("*.py")}
-        copied = {p.relative_to(installed_dir) for p in installed_dir.rglob("*.py")}
+        # the modules and the data files they read (the metrics schema)
+        tree = {p.relative_to(package) for ext in ("py", "json") for p in package.rglob(f"*.{ext}")}
+        copied = {
+            p.relative_to(installed_dir)
+            for ext in ("py", "json")
+            for p in installed_dir.rglob(f"*.{ext}")
+        }
         assert tree <= copied, f"{package.name}: not installed: {sorted(tree - copied)}"
 
 
