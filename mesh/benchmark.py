@@ -17,6 +17,7 @@ import tempfile
 from datetime import date
 from pathlib import Path
 
+from casesetup.atomic import write_atomic
 from casesetup.mesh_spec import LEVELS, SCENES
 
 from mesh.build import MeshResult, build_mesh
@@ -88,9 +89,7 @@ def update_doc(doc: Path, rows: list[str], parameters: Path) -> None:
         "(times are wall times, gmsh single-threaded)."
     )
     lines = [BEGIN, note, "", HEADER, *(table[k] for k in sorted(table)), END]
-    tmp = doc.with_name(f".{doc.name}.tmp")
-    tmp.write_text(head + "\n".join(lines) + tail)
-    os.replace(tmp, doc)
+    write_atomic(doc, head + "\n".join(lines) + tail)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -7,12 +7,12 @@ name and renamed, so a killed run leaves no half-written mesh file.
 
 from __future__ import annotations
 
-import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from casesetup.atomic import write_atomic
 
 from mesh.errors import MeshError
 
@@ -98,9 +98,7 @@ def _write(path: Path, cls: str, text: str, note: str | None = None) -> None:
         + f'    location    "constant/polyMesh";\n    object      {path.name};\n}}\n'
         "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n"
     )
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(header + text)
-    os.replace(tmp, path)
+    write_atomic(path, header + text)
 
 
 def write_faces(path: Path, sizes: np.ndarray, flat: np.ndarray) -> None:

@@ -7,13 +7,12 @@ fluid, following the rule its surface was registered with (see ``mesh.model``).
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import gmsh
 import meshio
 import numpy as np
+from casesetup.atomic import atomic_path
 
 from mesh.model import ORIENTATIONS
 
@@ -71,16 +70,8 @@ def facet_areas(triangles: np.ndarray) -> np.ndarray:
 
 
 def write_stl(path: Path, triangles: np.ndarray) -> None:
-    """Write an ASCII STL (through meshio) atomically: temporary name, then rename."""
+    """Write an ASCII STL (through meshio) atomically (`casesetup.atomic.atomic_path`)."""
     points = triangles.reshape(-1, 3)
     cells = [("triangle", np.arange(len(points)).reshape(-1, 3))]
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".stl")
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         meshio.write(tmp, meshio.Mesh(points, cells), file_format="stl", binary=False)
-        os.chmod(tmp, 0o644)  # mkstemp's 0600 would hide the walls from other users
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import itertools
 import json
 import math
@@ -50,6 +51,7 @@ import time
 from pathlib import Path
 
 from casesetup import load_parameters, set_parameters
+from casesetup.atomic import atomic_path
 from casesetup.shooting.slump import scene_case
 
 from postprocessing.atomic import write_atomically
@@ -203,10 +205,9 @@ def plot(rows: list[dict], calibration: dict | None, path: Path) -> None:
     ax.set_title(f"slump of seed 000's concrete, {level} level")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=110)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=110)
     plt.close(fig)
-    os.replace(tmp, path)
 
 
 COLUMNS = (
@@ -282,13 +283,12 @@ def main(argv: list[str] | None = None) -> int:
     }
     write_atomically(out, json.dumps(document, indent=1) + "\n")
     csv_path = out.with_suffix(".csv")
-    tmp = csv_path.with_name(f".{csv_path.name}.tmp")
-    with tmp.open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(COLUMNS)
-        for r in rows:
-            writer.writerow([r[c] for c in COLUMNS])
-    os.replace(tmp, csv_path)
+    table = io.StringIO(newline="")
+    writer = csv.writer(table)
+    writer.writerow(COLUMNS)
+    for r in rows:
+        writer.writerow([r[c] for c in COLUMNS])
+    write_atomically(csv_path, table.getvalue())
     plot(rows, calibration, out.with_suffix(".png"))
     if calibration:
         print(

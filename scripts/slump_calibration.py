@@ -67,6 +67,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 from casesetup import load_parameters, set_parameters  # noqa: E402
+from casesetup.atomic import atomic_path  # noqa: E402
 from casesetup.slump import slump_scene  # noqa: E402
 
 from postprocessing.atomic import write_atomically  # noqa: E402
@@ -204,10 +205,9 @@ def plot(runs: list[dict], path: Path, level: str, calibration: dict | None) -> 
     ax.set_title(f"slump test, level {level}")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    tmp = path.with_name(path.name + ".part.png")
-    fig.savefig(tmp, dpi=120)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=120)
     plt.close(fig)
-    os.replace(tmp, path)
 
 
 def main() -> None:

@@ -27,11 +27,6 @@ if (!Pstream::parRun())
 
 std::vector<std::pair<std::string, std::string>> demVariables;
 {
-    const dictionary& vars = couplingProperties.subOrEmptyDict("demVariables");
-    for (const entry& e : vars)
-    {
-        demVariables.emplace_back(e.keyword(), vars.get<string>(e.keyword()).expand());
-    }
     demVariables.emplace_back("caseDir", runTime.globalPath());
     // a run that starts from a checkpoint reads LIGGGHTS's restart of it
     for (const auto& var : demCheckpoint::demVariables(runTime))

@@ -14,6 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from casesetup.atomic import atomic_path
+
 _AXES = {"x": 0, "y": 1, "z": 2}
 
 
@@ -28,7 +30,8 @@ def _write(path: Path, points: np.ndarray, triangles: np.ndarray) -> None:
 
     path.parent.mkdir(parents=True, exist_ok=True)
     mesh = meshio.Mesh(points, [("triangle", triangles)])
-    meshio.write(path, mesh, file_format="stl", binary=False)
+    with atomic_path(path) as tmp:
+        meshio.write(tmp, mesh, file_format="stl", binary=False)
 
 
 def square(path: Path, axis: str, position: float, half_width: float) -> None:

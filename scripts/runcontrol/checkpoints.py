@@ -21,6 +21,8 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
+from casesetup.atomic import write_atomic
+
 STATE = Path("uniform") / "couplingState"
 _ENTRY = re.compile(r"^\s*(\w+)\s+([^;]+);", re.M)
 _TIME_NAME = re.compile(r"^[0-9][0-9.eE+-]*$")
@@ -142,9 +144,7 @@ def _cut_mass_balance(case: Path, after: float, removed: list[str]) -> None:
         else:
             kept.append(line)
     if cut:
-        tmp = part.with_name(part.name + ".tmp")
-        tmp.write_text("".join(kept))
-        tmp.replace(part)
+        write_atomic(part, "".join(kept))
         removed.append(f"{part.relative_to(case)}: {cut} rows after t = {after:g} s")
 
 

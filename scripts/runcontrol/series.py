@@ -10,10 +10,10 @@ seconds, shared with the air's ``case.foam``.
 from __future__ import annotations
 
 import json
-import os
 import re
-import tempfile
 from pathlib import Path
+
+from casesetup.atomic import write_atomic
 
 SERIES_NAME = "particles.vtk.series"
 SNAPSHOT = re.compile(r"^particles_(\d+)\.vtk$")
@@ -45,9 +45,5 @@ def write_series(post_dir: Path) -> Path | None:
     for f in files:
         del f["step"]
     out = post_dir / SERIES_NAME
-    fd, tmp = tempfile.mkstemp(dir=post_dir, prefix=f".{SERIES_NAME}.")
-    with os.fdopen(fd, "w") as handle:
-        json.dump({"file-series-version": "1.0", "files": files}, handle, indent=1)
-        handle.write("\n")
-    os.replace(tmp, out)
+    write_atomic(out, json.dumps({"file-series-version": "1.0", "files": files}, indent=1) + "\n")
     return out
