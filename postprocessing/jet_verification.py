@@ -30,11 +30,12 @@ import numpy as np
 from casesetup import ParameterError, load_parameters
 
 from postprocessing.air.fields import FoamFields, open_fields
-from postprocessing.air.metrics import EXIT_OFFSET, json_safe
+from postprocessing.air.metrics import EXIT_OFFSET
 from postprocessing.air.output import csv_text
 from postprocessing.air.scene import air_scene
 from postprocessing.atomic import write_atomically
 from postprocessing.errors import CorruptInputError, PostprocessingError, RunDirectoryError
+from postprocessing.jsonvalues import json_safe
 
 OUTPUT_DIR = "postProcessing/jetVerification"
 FIT_WINDOW = (30.0, 60.0)  # [D] self-similar for mean velocity in experiments from ~30 D

@@ -49,14 +49,8 @@ class JetPopulation(Protocol):
 
 
 @dataclass(frozen=True)
-class FreeJet:
-    """The free jet: particles with 0 < x < L_w - d_w moving towards the wall (v_x > 0).
-
-    ``d_w`` is the near-wall distance (0.1 m by default, the zone of seed 001 Figs. 11
-    and 14). Particles inside the nozzle (x <= 0), in the near-wall zone, and particles
-    flying back from the wall (v_x <= 0) are not part of it. A rebounding particle that
-    the air has turned back towards the wall (v_x > 0 again) *is* part of it: this is the
-    population of runs without an event stream only; `FirstFlight` is the jet.
+class _BeforeTheWall:
+    """A population that ends where the near-wall zone begins (`FreeJet`, `FirstFlight`).
 
     Attributes
     ----------
@@ -71,8 +65,26 @@ class FreeJet:
 
     @property
     def end(self) -> float:
-        """x where the free jet ends, L_w - d_w [m]."""
+        """x where the population's zone ends, L_w - d_w [m] (`Scene.near_wall_start`)."""
         return self.scene.near_wall_start(self.near_wall_distance)
+
+    def between_exit_and_zone(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
+        """Particles with 0 < x < L_w - d_w."""
+        x = snapshot.position[:, 0]
+        return (x > self.scene.exit_x) & (x < self.end)
+
+
+@dataclass(frozen=True)
+class FreeJet(_BeforeTheWall):
+    """The free jet: particles with 0 < x < L_w - d_w moving towards the wall (v_x > 0).
+
+    ``d_w`` is the near-wall distance (0.1 m by default, the zone of seed 001 Figs. 11
+    and 14). Particles inside the nozzle (x <= 0), in the near-wall zone, and particles
+    flying back from the wall (v_x <= 0) are not part of it. A rebounding particle that
+    the air has turned back towards the wall (v_x > 0 again) *is* part of it: this is the
+    population of runs without an event stream only; `FirstFlight` is the jet. The
+    attributes are those of the base: ``scene`` and ``near_wall_distance`` (d_w [m]).
+    """
 
     @property
     def name(self) -> str:
@@ -81,8 +93,7 @@ class FreeJet:
 
     def mask(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
         """Which particles of ``snapshot`` are in the free jet."""
-        x = snapshot.position[:, 0]
-        return (x > 0.0) & (x < self.end) & (snapshot.velocity[:, 0] > 0.0)
+        return self.between_exit_and_zone(snapshot) & (snapshot.velocity[:, 0] > 0.0)
 
     def incoming(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
         """Particles anywhere (nozzle included) moving towards the wall, v_x > 0."""
@@ -90,7 +101,7 @@ class FreeJet:
 
 
 @dataclass(frozen=True)
-class FirstFlight:
+class FirstFlight(_BeforeTheWall):
     """Particles on their first flight: not yet arrived at the wall or the deposit.
 
     Particle i (LIGGGHTS tag) arrives at t_a(i), the time of its first event of the
@@ -112,10 +123,8 @@ class FirstFlight:
 
     Attributes
     ----------
-    scene : casesetup.scene.Scene
-        The sprayed wall x = L_w and the near-wall rule.
-    near_wall_distance : float
-        d_w [m].
+    scene, near_wall_distance
+        As for `FreeJet`.
     arrival_ids : ndarray
         Tags of the particles that arrived, sorted.
     arrival_times : ndarray
@@ -124,16 +133,9 @@ class FirstFlight:
         The event kind used (``arrived`` or ``firstSprayedWallContact``).
     """
 
-    scene: Scene
-    near_wall_distance: float
     arrival_ids: NDArray[np.int64]
     arrival_times: NDArray[np.float64]
     source: str
-
-    @property
-    def end(self) -> float:
-        """x where the first-flight zone ends, L_w - d_w [m]."""
-        return self.scene.near_wall_start(self.near_wall_distance)
 
     @property
     def name(self) -> str:
@@ -155,8 +157,7 @@ class FirstFlight:
 
     def mask(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
         """Particles on their first flight between the exit and the near-wall zone."""
-        x = snapshot.position[:, 0]
-        return self.incoming(snapshot) & (x > 0.0) & (x < self.end)
+        return self.incoming(snapshot) & self.between_exit_and_zone(snapshot)
 
 
 def first_flight(

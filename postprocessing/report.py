@@ -8,7 +8,6 @@ the previous report (or none), never a partial one under the final name.
 from __future__ import annotations
 
 import json
-import math
 import os
 import shutil
 import tempfile
@@ -18,11 +17,11 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 from runcontrol.ledger import revision
 
 from postprocessing.atomic import write_atomically
 from postprocessing.html import write_index
+from postprocessing.jsonvalues import json_safe
 from postprocessing.reference import PAPER
 from postprocessing.rundata import ReportOptions, RunData
 from postprocessing.runstatus import RunStatus, run_status
@@ -123,7 +122,7 @@ def build_report(run_dir: str | Path, options: ReportOptions | None = None) -> R
         if not status.complete:
             title += " (INCOMPLETE RUN)"
         write_index(scratch / "index.html", title, sections, skipped, warnings)
-        metrics = _json_safe(_metrics(run, sections, skipped, warnings, status))
+        metrics = json_safe(_metrics(run, sections, skipped, warnings, status))
         check_metrics(metrics, run.path / REPORT_DIR / "metrics.json")
         _write_json(scratch / "metrics.json", metrics)
         _publish(scratch, run.path / REPORT_DIR)
@@ -194,25 +193,8 @@ def _metrics(
     return metrics
 
 
-def _json_safe(value: Any) -> Any:
-    """NaN and Inf become null; numpy scalars and arrays become plain JSON values."""
-    if isinstance(value, dict):
-        return {str(k): _json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_json_safe(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _json_safe(value.tolist())
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, Path):
-        return str(value)
-    return value
-
-
 def _write_json(path: Path, data: dict[str, Any]) -> None:
-    write_atomically(path, json.dumps(_json_safe(data), indent=2, allow_nan=False) + "\n")
+    write_atomically(path, json.dumps(json_safe(data), indent=2, allow_nan=False) + "\n")
 
 
 def _publish(scratch: Path, final: Path) -> None:

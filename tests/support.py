@@ -20,11 +20,13 @@ import re
 import subprocess
 import sys
 import tomllib
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 from casesetup import load_parameters
 from casesetup.scene import Scene, scene_from_parameters
+from foamlib import FoamFieldFile
 
 from postprocessing.events import DOCUMENTED_KINDS
 
@@ -407,6 +409,21 @@ def box_duct(root: Path) -> Path:
             header = header.replace("#include", "case { #include").rstrip() + " }\n"
         (root / name).write_text(header + body)
     return root
+
+
+def linear_flow_duct(root: Path, run: Callable[[list[str], Path], object]) -> Path:
+    """`box_duct` after blockMesh and 3 simpleFoam iterations, its U at time 3 replaced by
+    the known field U_x = U0 (1 + SLOPE x); ``run`` is conftest's command runner."""
+    case = box_duct(root)
+    for command in (["blockMesh"], ["simpleFoam"]):
+        run(command, case)
+    run(["postProcess", "-func", "writeCellCentres", "-latestTime"], case)
+    latest = case / "3"
+    centres = np.asarray(FoamFieldFile(latest / "C").internal_field)
+    field = np.zeros_like(centres)
+    field[:, 0] = U0 * (1 + SLOPE * centres[:, 0])
+    FoamFieldFile(latest / "U").internal_field = field
+    return case
 
 
 # --- a case's files -----------------------------------------------------------------------

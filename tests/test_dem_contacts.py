@@ -161,6 +161,23 @@ HERTZ_CASES = {
 }
 
 
+def assert_hertz(h: np.ndarray, m_eff: float, r_eff: float, e_eff: float, speed: float) -> None:
+    """Peak force, maximum overlap and duration of the elastic contact history ``h``
+    within 0.1 % of Hertz's closed forms for m*, R*, E* and the impact speed."""
+    expected = {
+        "peak force": ct.hertz_peak_force(m_eff, r_eff, e_eff, speed),
+        "max overlap": ct.hertz_max_overlap(m_eff, r_eff, e_eff, speed),
+        "duration": ct.hertz_contact_time(m_eff, r_eff, e_eff, speed),
+    }
+    measured = {
+        "peak force": h[:, 2].max(),
+        "max overlap": h[:, 1].max(),
+        "duration": contact_duration(h),
+    }
+    for name, value in measured.items():
+        assert value == pytest.approx(expected[name], rel=1e-3), name
+
+
 @pytest.mark.parametrize("case", HERTZ_CASES)
 def test_hertz_sphere_sphere(tmp_path: Path, case: str) -> None:
     """Elastic head-on impact of equal spheres: F_max, delta_max, t_c vs Hertz.
@@ -176,18 +193,7 @@ def test_hertz_sphere_sphere(tmp_path: Path, case: str) -> None:
     m_eff = ct.sphere_mass(2 * radius, material["density"]) / 2
     e_eff = material["youngsModulus"] / (2 * (1 - material["poissonsRatio"] ** 2))
     r_eff = radius / 2
-    expected = {
-        "peak force": ct.hertz_peak_force(m_eff, r_eff, e_eff, speed),
-        "max overlap": ct.hertz_max_overlap(m_eff, r_eff, e_eff, speed),
-        "duration": ct.hertz_contact_time(m_eff, r_eff, e_eff, speed),
-    }
-    measured = {
-        "peak force": h[:, 2].max(),
-        "max overlap": h[:, 1].max(),
-        "duration": contact_duration(h),
-    }
-    for name, value in measured.items():
-        assert value == pytest.approx(expected[name], rel=1e-3), name
+    assert_hertz(h, m_eff, r_eff, e_eff, speed)
 
 
 WALL_CASES = {
@@ -214,18 +220,7 @@ def test_hertz_sphere_wall(tmp_path: Path, case: str) -> None:
         wall["wallYoungsModulus"],
         wall["wallPoissonsRatio"],
     )
-    expected = {
-        "peak force": ct.hertz_peak_force(m_eff, radius, e_eff, speed),
-        "max overlap": ct.hertz_max_overlap(m_eff, radius, e_eff, speed),
-        "duration": ct.hertz_contact_time(m_eff, radius, e_eff, speed),
-    }
-    measured = {
-        "peak force": h[:, 2].max(),
-        "max overlap": h[:, 1].max(),
-        "duration": contact_duration(h),
-    }
-    for name, value in measured.items():
-        assert value == pytest.approx(expected[name], rel=1e-3), name
+    assert_hertz(h, m_eff, radius, e_eff, speed)
 
 
 RESTITUTION = (0.1, 0.35, 0.6, 0.9)

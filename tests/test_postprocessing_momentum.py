@@ -14,8 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import run
-from foamlib import FoamFieldFile
-from support import HALF, SLOPE, U0, box_duct, shotcrete_scene, write_snapshot
+from support import HALF, SLOPE, U0, linear_flow_duct, shotcrete_scene, write_snapshot
 
 from postprocessing.momentum import momentum_budget
 from postprocessing.particles import FreeJet
@@ -37,16 +36,8 @@ boundaryField { inlet { type zeroGradient; } atmosphere { type zeroGradient; }
 
 @pytest.fixture(scope="module")
 def duct(tmp_path_factory):
-    case = box_duct(tmp_path_factory.mktemp("momentum") / "box")
-    run(["blockMesh"], case)
-    run(["simpleFoam"], case)
-    run(["postProcess", "-func", "writeCellCentres", "-latestTime"], case)
-    latest = case / "3"
-    centres = np.asarray(FoamFieldFile(latest / "C").internal_field)
-    field = np.zeros_like(centres)
-    field[:, 0] = U0 * (1 + SLOPE * centres[:, 0])
-    FoamFieldFile(latest / "U").internal_field = field
-    (latest / "voidFraction").write_text(VOID_FRACTION)
+    case = linear_flow_duct(tmp_path_factory.mktemp("momentum") / "box", run)
+    (case / "3" / "voidFraction").write_text(VOID_FRACTION)
     return case
 
 

@@ -17,19 +17,11 @@ import numpy as np
 import pytest
 from conftest import run
 from foamlib import FoamFieldFile
-from support import HALF, SLOPE, U0, box_duct, html_references, run_cli
+from support import HALF, SLOPE, U0, box_duct, html_references, linear_flow_duct, run_cli
 
 
 def test_known_velocity_field_gives_known_centreline(tmp_path) -> None:
-    case = box_duct(tmp_path / "box")
-    run(["blockMesh"], case)
-    run(["simpleFoam"], case)
-    run(["postProcess", "-func", "writeCellCentres", "-latestTime"], case)
-    latest = case / "3"
-    centres = np.asarray(FoamFieldFile(latest / "C").internal_field)
-    field = np.zeros_like(centres)
-    field[:, 0] = U0 * (1 + SLOPE * centres[:, 0])
-    FoamFieldFile(latest / "U").internal_field = field
+    case = linear_flow_duct(tmp_path / "box", run)
 
     proc = run_cli("report", str(case))
     assert proc.returncode == 0, proc.stderr

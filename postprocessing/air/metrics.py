@@ -19,6 +19,7 @@ from postprocessing.air.flows import (
 )
 from postprocessing.air.scene import AirScene, air_scene
 from postprocessing.errors import CorruptInputError, MissingInputError, RunDirectoryError
+from postprocessing.jsonvalues import json_safe
 
 if TYPE_CHECKING:
     pass
@@ -106,19 +107,6 @@ class AirMetrics:
     def to_dict(self) -> dict[str, Any]:
         """Plain JSON-ready dictionary (profiles as lists, NaN as None)."""
         return json_safe(asdict(self))
-
-
-def json_safe(value: Any) -> Any:
-    """``value`` with arrays as lists, tuples as lists and non-finite floats as None."""
-    if isinstance(value, dict):
-        return {str(k): json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple, np.ndarray)):
-        return [json_safe(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
 
 
 def _speed(u: np.ndarray) -> np.ndarray:
