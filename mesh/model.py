@@ -3,6 +3,10 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from casesetup.mesh_spec import MeshSizes
 
 # OpenFOAM patch type of each patch name; every other patch is a plain `patch`.
 PATCH_TYPES = {"nozzleWall": "wall", "sprayedWall": "wall", "front": "wedge", "back": "wedge"}
@@ -40,3 +44,18 @@ class SceneModel:
     def patch_type(self, name: str) -> str:
         """The OpenFOAM type of patch ``name``."""
         return PATCH_TYPES.get(name, "patch")
+
+
+def near_body_threshold(distance: int, sizes: MeshSizes) -> int:
+    """A gmsh Threshold size field on the field ``distance``: the nozzle cell size at
+    distance 0, growing linearly to the jet size at ``sizes.transition_length``."""
+    import gmsh
+
+    field = gmsh.model.mesh.field
+    threshold = field.add("Threshold")
+    field.setNumber(threshold, "InField", distance)
+    field.setNumber(threshold, "SizeMin", sizes.nozzle)
+    field.setNumber(threshold, "SizeMax", sizes.jet)
+    field.setNumber(threshold, "DistMin", 0.0)
+    field.setNumber(threshold, "DistMax", sizes.transition_length)
+    return threshold

@@ -20,7 +20,7 @@ from casesetup.mesh_spec import MeshSpec
 from casesetup.nozzle import STATION_TOLERANCE
 
 from mesh.jetcore import JetCore, Ring, build_jet_core, mantle_cell_size
-from mesh.model import SceneModel
+from mesh.model import SceneModel, near_body_threshold
 from mesh.ogrid import OGrid, build_ogrid, circle_arcs, ring_points
 
 # Samples per parametric direction of each surface for the distance field: the
@@ -158,12 +158,7 @@ def _size_field(spec: MeshSpec, outer_walls: list[int]) -> None:
     distance = field.add("Distance")
     field.setNumbers(distance, "SurfacesList", outer_walls)
     field.setNumber(distance, "Sampling", DISTANCE_SAMPLING)
-    near_body = field.add("Threshold")
-    field.setNumber(near_body, "InField", distance)
-    field.setNumber(near_body, "SizeMin", sizes.nozzle)
-    field.setNumber(near_body, "SizeMax", sizes.jet)
-    field.setNumber(near_body, "DistMin", 0.0)
-    field.setNumber(near_body, "DistMax", sizes.transition_length)
+    near_body = near_body_threshold(distance, sizes)
     r3 = spec.nozzle.outlet_diameter / 2
     along = "max(x, 0)"
     spread = f"(1 + {core.slope!r} * {along} / {r3!r})"  # of every radius of the core

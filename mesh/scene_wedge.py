@@ -18,7 +18,7 @@ import math
 import gmsh
 from casesetup.mesh_spec import MeshSpec
 
-from mesh.model import SceneModel
+from mesh.model import SceneModel, near_body_threshold
 
 FRONTAL_DELAUNAY_QUADS = 8  # gmsh 2-D algorithm that leaves right triangles to pair up
 
@@ -47,12 +47,7 @@ def _size_fields(spec: MeshSpec, near_curves: list[int]) -> None:
     distance = field.add("Distance")
     field.setNumbers(distance, "CurvesList", near_curves)
     field.setNumber(distance, "Sampling", 200)
-    near = field.add("Threshold")
-    field.setNumber(near, "InField", distance)
-    field.setNumber(near, "SizeMin", sizes.nozzle)
-    field.setNumber(near, "SizeMax", sizes.jet)
-    field.setNumber(near, "DistMin", 0.0)
-    field.setNumber(near, "DistMax", sizes.transition_length)
+    near = near_body_threshold(distance, sizes)
     field.setNumber(near, "StopAtDistMax", 1)
     slope = spec.factor * fj.size_slope
     cone_size = f"max({sizes.nozzle!r}, {slope!r} * max(x, 0))"
