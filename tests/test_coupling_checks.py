@@ -16,6 +16,8 @@ from conftest import CASES, set_parameters
 BAD = [
     ({"cfdDem/deltaT": 3e-6}, "cfdDem/deltaT = 3e-06 s must be a whole multiple of dem/timeStep"),
     ({"cfdDem/maxDeltaT": 1.1e-5}, "cfdDem/maxDeltaT = 1.1e-05 s must be a whole multiple"),
+    # 3200.32 DEM steps of 3.125e-6 s (0.01005 would be a whole 3216)
+    ({"run/writeInterval": 0.010001}, "run/writeInterval = 0.010001 s must be a whole multiple"),
     ({"cfdDem/maxCo": 6}, "cfdDem/maxCo = 6 must be < 5"),
     ({"cfdDem/minVoidFraction": 1.0}, "cfdDem/minVoidFraction = 1 must be < 1"),
     (

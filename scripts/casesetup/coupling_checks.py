@@ -3,8 +3,9 @@
 The solver checks the same things again while it runs (docs/coupling.md); these
 refuse a bad parameter file before meshing and before LIGGGHTS starts:
 
-- the first CFD step ``cfdDem/deltaT`` and ``cfdDem/maxDeltaT`` are whole multiples of
-  the DEM step ``dem/timeStep`` (the coupling interval is a whole number of DEM steps);
+- the first CFD step ``cfdDem/deltaT``, ``cfdDem/maxDeltaT`` and the write interval
+  ``run/writeInterval`` are whole multiples of the DEM step ``dem/timeStep`` (the
+  coupling interval is a whole number of DEM steps and lands on the write times);
 - ``cfdDem/maxCo`` (the Courant number the adjustable step aims at) is below
   ``cfdDem/maxCourant`` (the one at which the run stops);
 - ``0 < cfdDem/minVoidFraction < 1``;
@@ -26,6 +27,8 @@ from casesetup.parameters import CaseParameters
 
 # A CFD step counts as a whole number of DEM steps within this relative tolerance.
 WHOLE_MULTIPLE_TOLERANCE = 1e-9
+# cfdDemFoam's tolerance on the DEM steps in a write interval (createDEM.H)
+WRITE_INTERVAL_TOLERANCE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -50,11 +53,14 @@ class CouplingCheck:
         )
 
 
-def whole_dem_steps(params: CaseParameters, name: str, dem_dt: float) -> int:
-    """The number of DEM steps in the step ``name``; refused unless a whole number."""
+def whole_dem_steps(
+    params: CaseParameters, name: str, dem_dt: float, tolerance: float = WHOLE_MULTIPLE_TOLERANCE
+) -> int:
+    """The number of DEM steps in the step ``name``; refused unless a whole number
+    (to ``tolerance``, relative: the solver's own)."""
     value = params.scalar(name, gt=0)
     steps = round(value / dem_dt)
-    if steps < 1 or abs(steps * dem_dt - value) > WHOLE_MULTIPLE_TOLERANCE * value:
+    if steps < 1 or abs(steps * dem_dt - value) > tolerance * value:
         raise ParameterError(
             f"{params.source}: parameter {name} = {value:g} s must be a whole multiple of "
             f"dem/timeStep = {dem_dt:g} s (ratio {value / dem_dt:g})"
@@ -69,6 +75,9 @@ def check_coupling(params: CaseParameters) -> CouplingCheck:
     dem_dt = params.scalar("dem/timeStep", gt=0)
     steps = whole_dem_steps(params, "cfdDem/deltaT", dem_dt)
     whole_dem_steps(params, "cfdDem/maxDeltaT", dem_dt)
+    # The coupling step lands on the write times in whole DEM steps: cfdDemFoam refuses a
+    # write interval between two DEM steps at start (createDEM.H), after the mesh is built.
+    whole_dem_steps(params, "run/writeInterval", dem_dt, WRITE_INTERVAL_TOLERANCE)
     max_courant = params.scalar("cfdDem/maxCourant", gt=0)
     params.scalar("cfdDem/maxCo", gt=0, lt=max_courant)
     params.scalar("cfdDem/minVoidFraction", gt=0, lt=1)
