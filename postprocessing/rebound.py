@@ -15,7 +15,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from casesetup.scene import Scene
 from numpy.typing import NDArray
 
 from postprocessing.events import EventStream
@@ -136,7 +135,7 @@ def from_events(events: EventStream, planes: Sequence[float] = REBOUND_PLANES) -
 def from_contacts_and_snapshots(
     events: EventStream,
     snapshots: Sequence[ParticleSnapshot],
-    scene: Scene,
+    wall_distance: float,
     bonding_zone: float,
     planes: Sequence[float] = REBOUND_PLANES,
 ) -> ArrivalsRebounds:
@@ -163,8 +162,8 @@ def from_contacts_and_snapshots(
     ----------
     events : EventStream
     snapshots : sequence of ParticleSnapshot
-    scene : casesetup.scene.Scene
-        The sprayed wall x = L_w and the near-wall rule.
+    wall_distance : float
+        L_w [m].
     bonding_zone : float
         [m].
     planes : sequence of float, default: (0.1, 0.2)
@@ -188,8 +187,7 @@ def from_contacts_and_snapshots(
         present = set(ids)
         unbonded = np.ones(snap.count, dtype=bool) if snap.n_bonds is None else snap.n_bonds == 0
         x = snap.position[:, 0]
-        away = ~scene.near_wall(x, bonding_zone)
-        to_wall = scene.distance_to_wall(x)
+        away = x < wall_distance - bonding_zone
         for pid in previous - present:
             if pid in arrival_time and pid not in rebound_time and last_seen_unbonded[pid]:
                 rebound_time[pid] = left_time.get(pid, snap.time)
@@ -202,7 +200,7 @@ def from_contacts_and_snapshots(
                 rebound_time[pid] = snap.time
             if pid in rebound_time and snap.velocity[i, 0] < 0.0:
                 for plane, found in zip(planes, speeds, strict=True):
-                    if pid not in found and to_wall[i] >= plane:
+                    if pid not in found and wall_distance - x[i] >= plane:
                         found[pid] = (
                             snap.time,
                             float(np.linalg.norm(snap.velocity[i])),

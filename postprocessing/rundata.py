@@ -176,7 +176,7 @@ class RunData:
         if has_rebound_events(events):
             return from_events(events)
         return from_contacts_and_snapshots(
-            events, self.snapshots, self.scene.geometry, self.scene.bonding_zone
+            events, self.snapshots, self.scene.wall_distance, self.scene.bonding_zone
         )
 
     @cached_property

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from support import shotcrete_scene, write_events, write_snapshot
+from support import write_events, write_snapshot
 
 from postprocessing.events import DOCUMENTED_KINDS, find_event_files, read_events
 from postprocessing.rebound import (
@@ -135,7 +135,7 @@ def _fallback_run(tmp_path):
 def test_rebound_ratio_fallback_from_contacts_and_snapshots(tmp_path) -> None:
     events, snaps = _fallback_run(tmp_path)
     assert not has_rebound_events(events)
-    record = from_contacts_and_snapshots(events, snaps, shotcrete_scene(WALL), ZONE)
+    record = from_contacts_and_snapshots(events, snaps, WALL, ZONE)
     assert record.source == "snapshots"
     assert sorted(record.rebounded_id.tolist()) == [1, 2, 3, 11]
     metrics = rebound_metrics(record, CLASSES, DENSITY, np.array([0.0, 0.5]))
