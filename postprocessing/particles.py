@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
+from casesetup.scene import Scene
 from numpy.typing import NDArray
 
 from postprocessing.events import EventStream
@@ -33,7 +34,7 @@ ARRIVAL_KINDS = ("arrived", "firstSprayedWallContact")
 class JetPopulation(Protocol):
     """Which particles of a snapshot are the jet (`FirstFlight` or `FreeJet`)."""
 
-    wall_distance: float
+    scene: Scene
     near_wall_distance: float
 
     @property
@@ -48,30 +49,42 @@ class JetPopulation(Protocol):
 
 
 @dataclass(frozen=True)
-class FreeJet:
+class _BeforeTheWall:
+    """A population that ends where the near-wall zone begins (`FreeJet`, `FirstFlight`).
+
+    Attributes
+    ----------
+    scene : casesetup.scene.Scene
+        The sprayed wall x = L_w and the near-wall rule.
+    near_wall_distance : float
+        d_w [m].
+    """
+
+    scene: Scene
+    near_wall_distance: float
+
+    @property
+    def end(self) -> float:
+        """x where the population's zone ends, L_w - d_w [m] (`Scene.near_wall_start`)."""
+        return self.scene.near_wall_start(self.near_wall_distance)
+
+    def between_exit_and_zone(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
+        """Particles with 0 < x < L_w - d_w."""
+        x = snapshot.position[:, 0]
+        return (x > self.scene.exit_x) & (x < self.end)
+
+
+@dataclass(frozen=True)
+class FreeJet(_BeforeTheWall):
     """The free jet: particles with 0 < x < L_w - d_w moving towards the wall (v_x > 0).
 
     ``d_w`` is the near-wall distance (0.1 m by default, the zone of seed 001 Figs. 11
     and 14). Particles inside the nozzle (x <= 0), in the near-wall zone, and particles
     flying back from the wall (v_x <= 0) are not part of it. A rebounding particle that
     the air has turned back towards the wall (v_x > 0 again) *is* part of it: this is the
-    population of runs without an event stream only; `FirstFlight` is the jet.
-
-    Attributes
-    ----------
-    wall_distance : float
-        L_w [m].
-    near_wall_distance : float
-        d_w [m].
+    population of runs without an event stream only; `FirstFlight` is the jet. The
+    attributes are those of the base: ``scene`` and ``near_wall_distance`` (d_w [m]).
     """
-
-    wall_distance: float
-    near_wall_distance: float
-
-    @property
-    def end(self) -> float:
-        """x where the free jet ends, L_w - d_w [m]."""
-        return self.wall_distance - self.near_wall_distance
 
     @property
     def name(self) -> str:
@@ -80,8 +93,7 @@ class FreeJet:
 
     def mask(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
         """Which particles of ``snapshot`` are in the free jet."""
-        x = snapshot.position[:, 0]
-        return (x > 0.0) & (x < self.end) & (snapshot.velocity[:, 0] > 0.0)
+        return self.between_exit_and_zone(snapshot) & (snapshot.velocity[:, 0] > 0.0)
 
     def incoming(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
         """Particles anywhere (nozzle included) moving towards the wall, v_x > 0."""
@@ -89,7 +101,7 @@ class FreeJet:
 
 
 @dataclass(frozen=True)
-class FirstFlight:
+class FirstFlight(_BeforeTheWall):
     """Particles on their first flight: not yet arrived at the wall or the deposit.
 
     Particle i (LIGGGHTS tag) arrives at t_a(i), the time of its first event of the
@@ -111,10 +123,8 @@ class FirstFlight:
 
     Attributes
     ----------
-    wall_distance : float
-        L_w [m].
-    near_wall_distance : float
-        d_w [m].
+    scene, near_wall_distance
+        As for `FreeJet`.
     arrival_ids : ndarray
         Tags of the particles that arrived, sorted.
     arrival_times : ndarray
@@ -123,16 +133,9 @@ class FirstFlight:
         The event kind used (``arrived`` or ``firstSprayedWallContact``).
     """
 
-    wall_distance: float
-    near_wall_distance: float
     arrival_ids: NDArray[np.int64]
     arrival_times: NDArray[np.float64]
     source: str
-
-    @property
-    def end(self) -> float:
-        """x where the first-flight zone ends, L_w - d_w [m]."""
-        return self.wall_distance - self.near_wall_distance
 
     @property
     def name(self) -> str:
@@ -154,20 +157,19 @@ class FirstFlight:
 
     def mask(self, snapshot: ParticleSnapshot) -> NDArray[np.bool_]:
         """Particles on their first flight between the exit and the near-wall zone."""
-        x = snapshot.position[:, 0]
-        return self.incoming(snapshot) & (x > 0.0) & (x < self.end)
+        return self.incoming(snapshot) & self.between_exit_and_zone(snapshot)
 
 
 def first_flight(
-    events: EventStream, wall_distance: float, near_wall_distance: float
+    events: EventStream, scene: Scene, near_wall_distance: float
 ) -> FirstFlight | None:
     """The `FirstFlight` of a run from its event stream; None if no arrival kind is declared.
 
     Parameters
     ----------
     events : EventStream
-    wall_distance : float
-        L_w [m].
+    scene : casesetup.scene.Scene
+        The sprayed wall x = L_w.
     near_wall_distance : float
         d_w [m].
 
@@ -186,7 +188,7 @@ def first_flight(
     first = np.ones(ids.size, dtype=bool)
     first[1:] = ids[1:] != ids[:-1]
     return FirstFlight(
-        wall_distance=wall_distance,
+        scene=scene,
         near_wall_distance=near_wall_distance,
         arrival_ids=ids[first],
         arrival_times=times[first],
@@ -280,7 +282,7 @@ def speed_profile(
     classes : sequence of float
         Class diameters [m].
     population : FirstFlight or FreeJet
-        Which particles count; its ``wall_distance`` is L_w [m].
+        Which particles count; its ``scene.wall_distance`` is L_w [m].
     bin_width : float
         w [m].
 
@@ -297,7 +299,7 @@ def speed_profile(
     x_all = np.concatenate(x) if x else np.empty(0)
     speed_all = np.concatenate(speed) if speed else np.empty(0)
     cls_all = np.concatenate(cls) if cls else np.empty(0, dtype=np.int64)
-    wall_distance = population.wall_distance
+    wall_distance = population.scene.wall_distance
     inside = x_all < wall_distance
     x_all, speed_all, cls_all = x_all[inside], speed_all[inside], cls_all[inside]
     start = np.floor(min(x_all.min(initial=0.0), 0.0) / bin_width) * bin_width
@@ -579,5 +581,5 @@ def jet_centroid(
     deflection = None
     if filled.sum() >= 3:
         fit = np.polyfit(centres[filled], y[filled], 2, w=np.sqrt(count[filled]))
-        deflection = float(-np.polyval(fit, population.wall_distance))
+        deflection = float(-np.polyval(fit, population.scene.wall_distance))
     return CentroidLine(edges=edges, y=y, z=z, count=count, fit=fit, deflection=deflection)

@@ -67,9 +67,11 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "scripts")]
 
 from casesetup import load_parameters, set_parameters  # noqa: E402
-from casesetup.slump import RESULT_FILE, read_dump, slump_scene  # noqa: E402
+from casesetup.atomic import atomic_path  # noqa: E402
+from casesetup.slump import slump_scene  # noqa: E402
 
 from postprocessing.atomic import write_atomically  # noqa: E402
+from postprocessing.slump import RESULT_FILE, read_dump  # noqa: E402
 
 CASE = ROOT / "cases" / "slumpTest"
 SEED_SLUMP, SEED_SPREAD = 0.121, 0.267  # seed 001 section 3.4 [m]
@@ -203,10 +205,9 @@ def plot(runs: list[dict], path: Path, level: str, calibration: dict | None) -> 
     ax.set_title(f"slump test, level {level}")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    tmp = path.with_name(path.name + ".part.png")
-    fig.savefig(tmp, dpi=120)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=120)
     plt.close(fig)
-    os.replace(tmp, path)
 
 
 def main() -> None:

@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from casesetup.errors import ParameterError
+from casesetup.nozzle import nozzle_geometry
 from casesetup.parameters import CaseParameters, Value, load_parameters
 
 # Above this exit Mach number the incompressible air model's density error,
@@ -470,11 +471,9 @@ def exit_mach(params: CaseParameters) -> float:
     ``geometry/mixingDiameter`` and D3 = ``geometry/outletDiameter``: the mean velocity
     in the exit plane (the centreline is a few per cent faster).
     """
-    d1 = params.scalar("geometry/mixingDiameter", gt=0)
-    d3 = params.scalar("geometry/outletDiameter", gt=0)
     return (
         params.scalar("air/inletVelocity", gt=0)
-        * (d1 / d3) ** 2
+        * nozzle_geometry(params, need_wall=False).area_ratio
         / params.scalar("air/speedOfSound", gt=0)
     )
 
@@ -550,7 +549,7 @@ def _check_guard(params: CaseParameters, report: CheckReport) -> None:
 def _check_spray(params: CaseParameters, report: CheckReport) -> None:
     """The nozzle, the insertion and the mesh of a spray scene (coupled or DEM-only)."""
     from casesetup.insertion import insertion_plan
-    from mesh import read_spec
+    from casesetup.mesh_spec import read_spec
 
     spec = read_spec(params)
     plan = insertion_plan(params)
@@ -661,7 +660,7 @@ def check_case(case: str | Path, run: str, n_ranks: int = 1) -> CheckReport:
         _check_smoke_particles(params)
         whole_dem_steps(params, "cfd/deltaT", params.scalar("dem/timeStep"))
     if run == "air":
-        from mesh import read_spec
+        from casesetup.mesh_spec import read_spec
 
         read_spec(params)
     if run == "coupled":

@@ -3,8 +3,9 @@
 The solver checks the same things again while it runs (docs/coupling.md); these
 refuse a bad parameter file before meshing and before LIGGGHTS starts:
 
-- the first CFD step ``cfdDem/deltaT`` and ``cfdDem/maxDeltaT`` are whole multiples of
-  the DEM step ``dem/timeStep`` (the coupling interval is a whole number of DEM steps);
+- the first CFD step ``cfdDem/deltaT``, ``cfdDem/maxDeltaT`` and the write interval
+  ``run/writeInterval`` are whole multiples of the DEM step ``dem/timeStep`` (the
+  coupling interval is a whole number of DEM steps and lands on the write times);
 - ``cfdDem/maxCo`` (the Courant number the adjustable step aims at) is below
   ``cfdDem/maxCourant`` (the one at which the run stops);
 - ``0 < cfdDem/minVoidFraction < 1``;
@@ -21,10 +22,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from casesetup.errors import ParameterError
+from casesetup.nozzle import nozzle_geometry
 from casesetup.parameters import CaseParameters
 
 # A CFD step counts as a whole number of DEM steps within this relative tolerance.
 WHOLE_MULTIPLE_TOLERANCE = 1e-9
+# cfdDemFoam's tolerance on the DEM steps in a write interval (createDEM.H)
+WRITE_INTERVAL_TOLERANCE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -49,11 +53,14 @@ class CouplingCheck:
         )
 
 
-def whole_dem_steps(params: CaseParameters, name: str, dem_dt: float) -> int:
-    """The number of DEM steps in the step ``name``; refused unless a whole number."""
+def whole_dem_steps(
+    params: CaseParameters, name: str, dem_dt: float, tolerance: float = WHOLE_MULTIPLE_TOLERANCE
+) -> int:
+    """The number of DEM steps in the step ``name``; refused unless a whole number
+    (to ``tolerance``, relative: the solver's own)."""
     value = params.scalar(name, gt=0)
     steps = round(value / dem_dt)
-    if steps < 1 or abs(steps * dem_dt - value) > WHOLE_MULTIPLE_TOLERANCE * value:
+    if steps < 1 or abs(steps * dem_dt - value) > tolerance * value:
         raise ParameterError(
             f"{params.source}: parameter {name} = {value:g} s must be a whole multiple of "
             f"dem/timeStep = {dem_dt:g} s (ratio {value / dem_dt:g})"
@@ -63,11 +70,14 @@ def whole_dem_steps(params: CaseParameters, name: str, dem_dt: float) -> int:
 
 def check_coupling(params: CaseParameters) -> CouplingCheck:
     """Refuse unsafe coupling settings with a message naming parameter, value and limit."""
-    from mesh import read_spec
+    from casesetup.mesh_spec import read_spec
 
     dem_dt = params.scalar("dem/timeStep", gt=0)
     steps = whole_dem_steps(params, "cfdDem/deltaT", dem_dt)
     whole_dem_steps(params, "cfdDem/maxDeltaT", dem_dt)
+    # The coupling step lands on the write times in whole DEM steps: cfdDemFoam refuses a
+    # write interval between two DEM steps at start (createDEM.H), after the mesh is built.
+    whole_dem_steps(params, "run/writeInterval", dem_dt, WRITE_INTERVAL_TOLERANCE)
     max_courant = params.scalar("cfdDem/maxCourant", gt=0)
     params.scalar("cfdDem/maxCo", gt=0, lt=max_courant)
     params.scalar("cfdDem/minVoidFraction", gt=0, lt=1)
@@ -83,10 +93,7 @@ def check_coupling(params: CaseParameters) -> CouplingCheck:
             f"{params.word('mesh/level')})"
         )
 
-    area_ratio = (
-        params.scalar("geometry/mixingDiameter", gt=0)
-        / params.scalar("geometry/outletDiameter", gt=0)
-    ) ** 2
+    area_ratio = nozzle_geometry(params, need_wall=False).area_ratio
     exit_speed = params.scalar("air/inletVelocity", gt=0) * area_ratio
     first_courant = exit_speed * steps * dem_dt / nozzle_cell
     if first_courant > max_courant:
