@@ -33,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from postprocessing.jsonvalues import json_safe
 from studies.headline import (
     SCALE_AIR_EXIT,
     Metric,
@@ -340,7 +341,7 @@ def _write(root: Path, data: dict[str, Any], catalogue: list[Metric]) -> None:
             )
     write_atomically(root / RICHARDSON_CSV, rich.getvalue())
     pareto_plot(data, catalogue, root / PARETO_PNG)
-    write_atomically(root / FIDELITY_JSON, json.dumps(_json_safe(data), indent=2) + "\n")
+    write_atomically(root / FIDELITY_JSON, json.dumps(json_safe(data), indent=2) + "\n")
 
 
 def _cell(value: Any) -> str:
@@ -349,16 +350,6 @@ def _cell(value: Any) -> str:
     if isinstance(value, float):
         return f"{value:.6g}"
     return str(value)
-
-
-def _json_safe(value: Any) -> Any:
-    if isinstance(value, dict):
-        return {str(k): _json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_json_safe(v) for v in value]
-    if isinstance(value, float) and not np.isfinite(value):
-        return None
-    return value
 
 
 def pareto_plot(data: dict[str, Any], catalogue: list[Metric], path: Path) -> None:
