@@ -8,7 +8,7 @@
 
     Formation: the contact spheres (physical radius + contactRadiusOffset of
     the type) overlap, bondFormation of the two types is 1, the bond midpoint
-    lies in the bonding region x >= sprayedWallX - bondingZone, and the
+    lies in the near-wall zone (sprayed_wall_zone.h), and the
     contact has no bond yet (a broken bond re-forms only after the contact
     spheres have separated). All meshes of a fix wall/gran share one model:
     give the sprayed wall and the nozzle their own atom types, and
@@ -40,7 +40,7 @@
     Material tables (fix property/global): bondNormalStiffness,
     bondTangentialStiffness, bondNormalStrength, bondShearStrength,
     bondRadiusMultiplier, bondDampingRatio, bondFormation (peratomtypepair), contactRadiusOffset
-    (peratomtype), sprayedWallX and bondingZone (scalar). Per-contact
+    (peratomtype), sprayedWallX and bondingZone (scalar, sprayed_wall_zone.h). Per-contact
     history: bondState (0 none, 1 intact, 2 broken), bondFn, bondFt_xyz,
     bondMn, bondMt_xyz, bondFormationTime. Intact bonds per particle: fix
     property/atom bondCount (see shotcrete_model_params.h).
@@ -65,6 +65,7 @@ COHESION_MODEL(COHESION_BOND,bond,40)
 #include "modify.h"
 #include "neighbor.h"
 #include "shotcrete_model_params.h"
+#include "sprayed_wall_zone.h"
 #include "update.h"
 
 namespace LIGGGHTS {
@@ -94,7 +95,6 @@ namespace ContactModels
         isWall_(cmb->is_wall()),
         Sn_(NULL), St_(NULL), sigmaMax_(NULL), tauMax_(NULL), lambda_(NULL), zeta_(NULL), formation_(NULL),
         offset_(NULL), coatOffset_(-1),
-        sprayedWallX_(0.0), bondingZone_(0.0),
         bondCount_(NULL),
         events_(NULL)
     {
@@ -141,8 +141,6 @@ namespace ContactModels
         registry.registerProperty("bondDampingRatio", &SHOTCRETE_PARAMS::createBondDampingRatio);
         registry.registerProperty("bondFormation", &SHOTCRETE_PARAMS::createBondFormation);
         registry.registerProperty("contactRadiusOffset", &SHOTCRETE_PARAMS::createContactRadiusOffset);
-        registry.registerProperty("sprayedWallX", &SHOTCRETE_PARAMS::createSprayedWallX);
-        registry.registerProperty("bondingZone", &SHOTCRETE_PARAMS::createBondingZone);
         registry.connect("bondNormalStiffness", Sn_, caller);
         registry.connect("bondTangentialStiffness", St_, caller);
         registry.connect("bondNormalStrength", sigmaMax_, caller);
@@ -151,8 +149,7 @@ namespace ContactModels
         registry.connect("bondDampingRatio", zeta_, caller);
         registry.connect("bondFormation", formation_, caller);
         registry.connect("contactRadiusOffset", offset_, caller);
-        registry.connect("sprayedWallX", sprayedWallX_, caller);
-        registry.connect("bondingZone", bondingZone_, caller);
+        zone_.connect(registry, caller);
         if (force->cg_active()) error->cg(FLERR, caller);
 
         bondCount_ = SHOTCRETE_PARAMS::findBondCount(lmp);
@@ -275,7 +272,7 @@ namespace ContactModels
     int coatOffset_;                   // the bond's encounter slots (fix collision/events), -1: none
     double **Sn_, **St_, **sigmaMax_, **tauMax_, **lambda_, **zeta_, **formation_;
     double *offset_;
-    double sprayedWallX_, bondingZone_;
+    SHOTCRETE_PARAMS::SprayedWallZone zone_;
     FixPropertyAtom *bondCount_;
     FixCollisionEvents *events_;
 
@@ -295,13 +292,6 @@ namespace ContactModels
         vectorAddMultiple3D(v, -vectorDot3D(v, en), en, v);
         const double after = vectorMag3DSquared(v);
         if (after > 0.0) vectorScalarMult3D(v, sqrt(before / after));
-    }
-
-    bool inBondingRegion(const Contact & c) const
-    {
-        double **x = atom->x;
-        const double xm = c.j >= 0 ? 0.5 * (x[c.i][0] + x[c.j][0]) : x[c.i][0];
-        return xm >= sprayedWallX_ - bondingZone_;
     }
 
     void contactPoint(const Contact & c, double * point) const
@@ -333,7 +323,8 @@ namespace ContactModels
             }
             else if (h[STATE] == NONE)
             {
-                if (gap < dformExcess && formation_[a][b] != 0.0 && inBondingRegion(c))
+                if (gap < dformExcess && formation_[a][b] != 0.0 &&
+                    zone_.containsContact(atom->x, c.i, c.j))
                 {
                     for (int s = FN; s < FORMATION_TIME; s++) h[s] = 0.0;
                     h[STATE] = INTACT;

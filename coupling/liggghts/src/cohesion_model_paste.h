@@ -34,9 +34,9 @@
     momentum. Pairs and walls are reached up to h_f + maxSpeed dt / 2 for
     that (setting pasteMaxSpeed, default 50 m/s).
 
-    Both act only between types with pasteContact 1 and in the bonding
-    region x >= sprayedWallX - bondingZone (the middle of the two centres, or
-    the particle's centre for a wall), so the jet does not clump. The model
+    Both act only between types with pasteContact 1 and in the near-wall
+    zone (sprayed_wall_zone.h: the middle of the two centres, or the
+    particle's centre for a wall), so the jet does not clump. The model
     keeps no per-contact state of its own: its cost is the film range h_f
     added to the contact distance (patch 0002) and a few operations per
     contact. With surface model "events" (fix collision/events) it keeps the
@@ -58,7 +58,7 @@
     pasteContact (0/1), pasteViscosity [Pa s], pasteYieldStress [Pa],
     pasteRoughness [m], pasteFilmRange [m]; contactRadiusOffset [m]
     (peratomtype: the coat thickness), sprayedWallX and bondingZone
-    (scalars). Particles with a paste link (touching or within the film of
+    (scalars, sprayed_wall_zone.h). Particles with a paste link (touching or within the film of
     a paste contact) are counted in fix property/atom bondCount, as the
     bond model counts intact bonds: that is what "deposited" and "unbonded"
     mean to fix collision/events and dump particles/vtk.
@@ -85,6 +85,7 @@ COHESION_MODEL(COHESION_PASTE,paste,41)
 #include "modify.h"
 #include "neighbor.h"
 #include "shotcrete_model_params.h"
+#include "sprayed_wall_zone.h"
 #include "update.h"
 
 namespace LIGGGHTS {
@@ -98,7 +99,7 @@ namespace ContactModels
         CohesionModelBase(lmp, hsetup, cmb),
         isWall_(cmb->is_wall()),
         contact_(NULL), viscosity_(NULL), yieldStress_(NULL), roughness_(NULL), range_(NULL),
-        offset_(NULL), sprayedWallX_(0.0), bondingZone_(0.0), maxSpeed_(50.0), nTypes_(0),
+        offset_(NULL), maxSpeed_(50.0), nTypes_(0),
         coatOffset_(-1), bondCount_(NULL), events_(NULL)
     {
         // coat encounters are tracked where collisions are (surface model "events",
@@ -131,16 +132,13 @@ namespace ContactModels
         registry.registerProperty("pasteRoughness", &SHOTCRETE_PARAMS::createPasteRoughness);
         registry.registerProperty("pasteFilmRange", &SHOTCRETE_PARAMS::createPasteFilmRange);
         registry.registerProperty("contactRadiusOffset", &SHOTCRETE_PARAMS::createContactRadiusOffset);
-        registry.registerProperty("sprayedWallX", &SHOTCRETE_PARAMS::createSprayedWallX);
-        registry.registerProperty("bondingZone", &SHOTCRETE_PARAMS::createBondingZone);
         registry.connect("pasteContact", contact_, caller);
         registry.connect("pasteViscosity", viscosity_, caller);
         registry.connect("pasteYieldStress", yieldStress_, caller);
         registry.connect("pasteRoughness", roughness_, caller);
         registry.connect("pasteFilmRange", range_, caller);
         registry.connect("contactRadiusOffset", offset_, caller);
-        registry.connect("sprayedWallX", sprayedWallX_, caller);
-        registry.connect("bondingZone", bondingZone_, caller);
+        zone_.connect(registry, caller);
         if (force->cg_active()) error->cg(FLERR, caller);
 
         events_ = static_cast<FixCollisionEvents *>(modify->find_fix_style("collision/events", 0));
@@ -196,7 +194,7 @@ namespace ContactModels
         const int a = sidata.itype, b = sidata.jtype;
         if (contact_[a][b] == 0.0) return;
         const int j = isWall_ ? -1 : sidata.j;
-        if (!inPasteRegion(sidata.i, j, sidata.en, sidata.r)) return;
+        if (!zone_.containsContact(atom->x, sidata.i, j)) return;
         const double rEff = isWall_ ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
         const double gap = -sidata.deltan;
         double Fn;
@@ -237,7 +235,7 @@ namespace ContactModels
             rEff = scdata.radi * scdata.radj / scdata.radsum;
             j = scdata.j;
         }
-        if (!inPasteRegion(scdata.i, j, en, r)) return;
+        if (!zone_.containsContact(atom->x, scdata.i, j)) return;
         double vrel[3];
         vectorSubtract3D(scdata.v_i, scdata.v_j, vrel);
         const double vn = vectorDot3D(vrel, en);
@@ -254,7 +252,8 @@ namespace ContactModels
     const bool isWall_;
     double **contact_, **viscosity_, **yieldStress_, **roughness_, **range_;
     double *offset_;
-    double sprayedWallX_, bondingZone_, maxSpeed_;
+    SHOTCRETE_PARAMS::SprayedWallZone zone_;
+    double maxSpeed_;
     int nTypes_;
     std::vector<double> dampingPerArea_, adhesionPerRadius_;   // c / R*^2, F_a / R*
     int coatOffset_;                   // the coat encounter's history slots, -1: none
@@ -282,14 +281,6 @@ namespace ContactModels
 
     inline double adhesion(int a, int b, double rEff) const
     { return adhesionPerRadius_[a * (nTypes_ + 1) + b] * rEff; }
-
-    // the middle of the centres (the particle centre for a wall) in the bonding region
-    inline bool inPasteRegion(int i, int j, const double *en, double r) const
-    {
-        double **x = atom->x;
-        const double xm = j >= 0 ? x[i][0] - 0.5 * r * en[0] : x[i][0];
-        return xm >= sprayedWallX_ - bondingZone_;
-    }
 
     // Length of [lo, hi] inside [from, to].
     static inline double inside(double lo, double hi, double from, double to)

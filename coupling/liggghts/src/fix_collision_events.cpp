@@ -115,9 +115,7 @@ FixCollisionEvents::FixCollisionEvents(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg),
     file_(NULL),
     committed_(0),
-    haveSprayedWallX_(false),
-    sprayedWallX_(0.0),
-    bondingZone_(0.0),
+    haveSprayedWall_(false),
     pair_(NULL),
     pairOffset_(-1),
     coatPairOffset_(-1),
@@ -270,17 +268,8 @@ void FixCollisionEvents::init()
 
 void FixCollisionEvents::readWallPlane()
 {
-    haveSprayedWallX_ = false;
-    if (wallMeshIds_[SPRAYED_WALL].empty()) return;
-    FixPropertyGlobal *x = static_cast<FixPropertyGlobal *>(
-        modify->find_fix_property("sprayedWallX", "property/global", "scalar", 0, 0, "fix collision/events sprayed_wall"));
-    FixPropertyGlobal *zone = static_cast<FixPropertyGlobal *>(
-        modify->find_fix_property("bondingZone", "property/global", "scalar", 0, 0, "fix collision/events sprayed_wall"));
-    sprayedWallX_ = x->compute_scalar();
-    bondingZone_ = zone->compute_scalar();
-    SHOTCRETE_PARAMS::checkRange(lmp, "bondingZone", "", bondingZone_, 0.0, true,
-                                 SHOTCRETE_PARAMS::HUGE_VALUE, false, "fix collision/events");
-    haveSprayedWallX_ = true;
+    haveSprayedWall_ = !wallMeshIds_[SPRAYED_WALL].empty();
+    if (haveSprayedWall_) zone_.read(lmp, "fix collision/events sprayed_wall");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -682,9 +671,9 @@ void FixCollisionEvents::end_of_step()
         if (b & ARRIVING_BIT) b = (b & ~ARRIVING_BIT) | ARRIVED_BIT;
         const bool bonded = SHOTCRETE_PARAMS::intactBonds(lmp, bondCount_, i) > 0;
         b = bonded ? (b | DEPOSITED_BIT) : (b & ~DEPOSITED_BIT);
-        if (haveSprayedWallX_)
+        if (haveSprayedWall_)
         {
-            if (!(b & REBOUNDED_BIT) && !bonded && x[i][0] < sprayedWallX_ - bondingZone_)
+            if (!(b & REBOUNDED_BIT) && !bonded && !zone_.contains(x[i]))
             {
                 particleEvent(REBOUNDED, i);
                 b |= REBOUNDED_BIT;
@@ -693,7 +682,7 @@ void FixCollisionEvents::end_of_step()
                 for (size_t k = 0; k < reboundPlanes_.size(); k++)
                 {
                     const int bit = 1 << (FIRST_PLANE_BIT + int(k));
-                    if (!(b & bit) && x[i][0] < sprayedWallX_ - reboundPlanes_[k] && v[i][0] < 0.0)
+                    if (!(b & bit) && zone_.distance(x[i]) > reboundPlanes_[k] && zone_.awaySpeed(v[i]) > 0.0)
                     {
                         particleEvent(REBOUND_PLANE_CROSSING, i, reboundPlanes_[k]);
                         b |= bit;
@@ -797,7 +786,7 @@ void FixCollisionEvents::arrive(int i)
 {
     double *flags = flags_->vector_atom;
     const int b = bits(flags, i);
-    if (!haveSprayedWallX_ || (b & (ARRIVED_BIT | ARRIVING_BIT))) return;
+    if (!haveSprayedWall_ || (b & (ARRIVED_BIT | ARRIVING_BIT))) return;
     flags[i] = b | ARRIVING_BIT;
     particleEvent(ARRIVED, i);
 }

@@ -52,6 +52,7 @@ FixStyle(collision/events,FixCollisionEvents)
 #include <vector>
 #include "fix.h"
 #include "fix_property_atom.h"
+#include "sprayed_wall_zone.h"
 #include "update.h"
 
 namespace LAMMPS_NS {
@@ -157,8 +158,8 @@ class FixCollisionEvents : public Fix {
   std::vector<std::string> wallMeshIds_[N_WALLS]; // fix mesh/surface IDs of each wall
   std::vector<const Fix *> wallMeshes_[N_WALLS];
   std::vector<double> reboundPlanes_;
-  bool haveSprayedWallX_;
-  double sprayedWallX_, bondingZone_;
+  bool haveSprayedWall_;
+  SHOTCRETE_PARAMS::SprayedWallZone zone_;  // needed with sprayed_wall
 
   class PairGran *pair_;
   int pairOffset_;                   // -1: pair style has no surface model "events"

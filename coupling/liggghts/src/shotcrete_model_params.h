@@ -122,11 +122,6 @@ namespace SHOTCRETE_PARAMS
     // cement-paste coat: contact sphere = physical sphere + offset [m]
     inline VectorProperty *createContactRadiusOffset(PropertyRegistry &r, const char *caller, bool)
     { return typeTable(r, "contactRadiusOffset", caller, 0.0, false, 1.0, true); }
-    // bonding region: x >= sprayedWallX - bondingZone [m]
-    inline ScalarProperty *createSprayedWallX(PropertyRegistry &r, const char *caller, bool)
-    { return scalar(r, "sprayedWallX", caller, -HUGE_VALUE, false, HUGE_VALUE, false); }
-    inline ScalarProperty *createBondingZone(PropertyRegistry &r, const char *caller, bool)
-    { return scalar(r, "bondingZone", caller, 0.0, true, HUGE_VALUE, false); }
 
     // bond spring damping: fraction of the critical damping of each bond mode [-]
     inline MatrixProperty *createBondDampingRatio(PropertyRegistry &r, const char *caller, bool)
