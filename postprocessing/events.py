@@ -1,9 +1,10 @@
 """The DEM's event stream ``DEM/post/events/events.<rank>.bin`` (docs/formats.md).
 
 Each rank's file is one JSON header line, then packed little-endian records whose numpy
-dtype the header gives (``record``: list of ``[name, dtype]``). Field names, dtypes and
-kind numbers are taken from the header, never assumed; the kind table of docs/formats.md
-is used only when a header carries no ``kinds``. A file still named ``.part`` (the run
+dtype the header gives (``record``: list of ``[name, dtype]``). Field names, dtypes, kind
+numbers (``kinds``) and the rebound planes (``reboundPlanes``) are taken from the header,
+never assumed: the DEM writes them there, from its own table, and this module keeps no
+second copy. A file still named ``.part`` (the run
 has not ended cleanly) is read up to its last whole record and reported as incomplete;
 when a rank has both a ``.bin`` and a ``.bin.part``, the newer file (modification time)
 is read: newest data wins, a stale complete file never hides a newer partial one.
@@ -30,23 +31,6 @@ from postprocessing.errors import CorruptInputError, MissingInputError
 FORMAT_NAME = "shotcrete-events"
 SUPPORTED_VERSIONS = (1,)
 
-# docs/formats.md, for headers without a "kinds" table.
-DOCUMENTED_KINDS = {
-    "particleParticle": 1,
-    "particleNozzleWall": 2,
-    "particleSprayedWall": 3,
-    "bondFormed": 4,
-    "bondBroken": 5,
-    "firstSprayedWallContact": 6,
-    "arrived": 7,
-    "rebounded": 8,
-    "leftDomain": 9,
-    "reboundPlaneCrossing": 10,
-    "coatOnlyParticleParticle": 11,
-    "coatOnlyNozzleWall": 12,
-    "coatOnlySprayedWall": 13,
-}
-
 # Fields the post-processing uses; a header without them is refused.
 REQUIRED_FIELDS = ("kind", "flags", "idI", "idJ", "time", "x", "y", "z", "vx", "vy", "vz",
                    "diameterI", "value1", "value2", "value3")  # fmt: skip
@@ -66,6 +50,9 @@ class EventStream:
         Structured array with the header's fields (``kind``, ``idI``, ``time``, ...).
     kinds : dict of str to int
         Kind name -> kind number, as declared by the header.
+    rebound_planes : tuple of float
+        Distances from the sprayed wall [m] of the planes at which the DEM records
+        rebound crossings (kind ``reboundPlaneCrossing``), as declared by the header.
     files : tuple of Path
         The files read, rank by rank.
     incomplete : tuple of Path
@@ -75,6 +62,7 @@ class EventStream:
 
     records: np.ndarray
     kinds: dict[str, int]
+    rebound_planes: tuple[float, ...]
     files: tuple[Path, ...]
     incomplete: tuple[Path, ...]
 
@@ -168,8 +156,8 @@ def read_event_file(path: Path) -> tuple[dict, np.ndarray]:
     ------
     CorruptInputError
         The header is not one JSON line of format ``shotcrete-events`` of a supported
-        version, lacks a field the post-processing needs, or a complete (not ``.part``)
-        file ends in a partial record.
+        version, lacks the kind table, the rebound planes or a record field the
+        post-processing needs, or a complete (not ``.part``) file ends in a partial record.
     """
     with path.open("rb") as handle:
         line = handle.readline()
@@ -191,6 +179,9 @@ def read_event_file(path: Path) -> tuple[dict, np.ndarray]:
     missing = [f for f in REQUIRED_FIELDS if f not in dtype.names]
     if missing:
         raise CorruptInputError(path, f"header record lacks fields {', '.join(missing)}")
+    for key in ("kinds", "reboundPlanes"):
+        if key not in header:
+            raise CorruptInputError(path, f"header has no {key!r} (docs/formats.md)")
     whole, rest = divmod(len(body), dtype.itemsize)
     if rest and not path.name.endswith(".part"):
         raise CorruptInputError(
@@ -227,8 +218,8 @@ def read_events(
         A rank's file is missing (headers give ``nRanks``).
     CorruptInputError
         A file is malformed (see `read_event_file`), holds an implausible record
-        (`check_plausible`), or the ranks' headers disagree on the record layout or
-        the kind table.
+        (`check_plausible`), or the ranks' headers disagree on the record layout,
+        the kind table or the rebound planes.
     """
     from tqdm import tqdm
 
@@ -238,8 +229,9 @@ def read_events(
         header, records = read_event_file(path)
         if headers and header["record"] != headers[0]["record"]:
             raise CorruptInputError(path, f"record layout differs from {paths[0].name}")
-        if headers and header.get("kinds") != headers[0].get("kinds"):
-            raise CorruptInputError(path, f"kind table differs from {paths[0].name}")
+        for key, what in (("kinds", "kind table"), ("reboundPlanes", "rebound planes")):
+            if headers and header[key] != headers[0][key]:
+                raise CorruptInputError(path, f"{what} differs from {paths[0].name}")
         headers.append(header)
         parts.append(records)
     first = paths[0]
@@ -251,8 +243,7 @@ def read_events(
                 first.parent / f"events.{rank}.bin",
                 f"missing: the run wrote {n_ranks} ranks' event files ({first.name} says so)",
             )
-    declared = headers[0].get("kinds")
-    kinds = {str(n): int(k) for k, n in declared.items()} if declared else dict(DOCUMENTED_KINDS)
+    kinds = {str(n): int(k) for k, n in headers[0]["kinds"].items()}
     for path, records in zip(paths, parts, strict=True):
         check_plausible(path, records, kinds, end_time)
     records = np.concatenate(parts)
@@ -260,6 +251,7 @@ def read_events(
     return EventStream(
         records=records,
         kinds=kinds,
+        rebound_planes=tuple(float(d) for d in headers[0]["reboundPlanes"]),
         files=tuple(paths),
         incomplete=tuple(p for p in paths if p.name.endswith(".part")),
     )

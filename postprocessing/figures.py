@@ -273,7 +273,7 @@ def rebound_ratio(metrics: ReboundMetrics, classes: Sequence[float], path: Path)
 
 
 def rebound_speeds(record: ArrivalsRebounds, path: Path) -> None:
-    """Speed of rebounding particles crossing planes 0.1 and 0.2 m from the wall."""
+    """Speed of rebounding particles crossing the rebound planes (the event file's header)."""
     fig, axes = _figure()
     ax = axes[0]
     for i, crossing in enumerate(record.crossings):

@@ -3,10 +3,8 @@
 SPEC section 6: a particle that has touched the sprayed wall or the deposit (it has
 *arrived*) and then leaves the zone within the bonding zone of the wall, or leaves the
 domain, unbonded, has *rebounded*. The DEM decides both and writes them as events
-(kinds 7 ``arrived`` and 8 ``rebounded``, 10 ``reboundPlaneCrossing``); that is the
-primary source here. A stream without those kinds falls back on the first sprayed-wall
-contacts and the particle snapshots (`from_contacts_and_snapshots`), whose sampling
-error is stated there.
+(kinds 7 ``arrived`` and 8 ``rebounded``, 10 ``reboundPlaneCrossing`` at the rebound
+planes its header declares); this module reads them and decides nothing of its own.
 """
 
 from __future__ import annotations
@@ -19,10 +17,6 @@ from numpy.typing import NDArray
 
 from postprocessing.events import EventStream
 from postprocessing.sizes import classify, particle_mass
-from postprocessing.snapshots import ParticleSnapshot
-
-# Distances from the wall where rebound speeds are taken (seed 001 Fig. 11).
-REBOUND_PLANES = (0.1, 0.2)
 
 
 @dataclass(frozen=True)
@@ -55,9 +49,7 @@ class ArrivalsRebounds:
         y of the first contact point [m] (where the jet hits).
     rebounded_id, rebounded_time, rebounded_diameter : ndarray
     crossings : tuple of Crossings
-        Rebound speeds at `REBOUND_PLANES`.
-    source : str
-        ``"events"`` (DEM kinds 7, 8, 10) or ``"snapshots"`` (the fallback).
+        Rebound speeds at the stream's rebound planes (`EventStream.rebound_planes`).
     """
 
     arrived_id: NDArray[np.int64]
@@ -68,12 +60,6 @@ class ArrivalsRebounds:
     rebounded_time: NDArray[np.float64]
     rebounded_diameter: NDArray[np.float64]
     crossings: tuple[Crossings, ...]
-    source: str
-
-
-def has_rebound_events(events: EventStream) -> bool:
-    """Whether the DEM declares the arrival and rebound kinds (7-8) in its stream."""
-    return events.declares("arrived") and events.declares("rebounded")
 
 
 def _first_per_particle(records: np.ndarray) -> np.ndarray:
@@ -82,28 +68,19 @@ def _first_per_particle(records: np.ndarray) -> np.ndarray:
     return records[np.sort(first)]
 
 
-def from_events(events: EventStream, planes: Sequence[float] = REBOUND_PLANES) -> ArrivalsRebounds:
+def from_events(events: EventStream) -> ArrivalsRebounds:
     """Arrivals and rebounds as the DEM recorded them (kinds 7, 8 and 10).
 
     Each particle counts once: its first ``arrived`` and first ``rebounded`` event. The
-    rebound speed at a plane d from the wall is |v| of the particle's first
-    ``reboundPlaneCrossing`` event with ``value1`` = d (within 1 mm).
-
-    Parameters
-    ----------
-    events : EventStream
-    planes : sequence of float, default: (0.1, 0.2)
-        Plane distances from the wall [m].
-
-    Returns
-    -------
-    ArrivalsRebounds
+    rebound speed at a plane d from the wall (d one of the stream's ``rebound_planes``)
+    is |v| of the particle's first ``reboundPlaneCrossing`` event with ``value1`` = d
+    (within 1 mm).
     """
     arrived = _first_per_particle(events.of_kind("arrived"))
     rebounded = _first_per_particle(events.of_kind("rebounded"))
     crossing_events = events.of_kind("reboundPlaneCrossing")
     crossings = []
-    for d in planes:
+    for d in events.rebound_planes:
         rec = _first_per_particle(crossing_events[np.abs(crossing_events["value1"] - d) < 1e-3])
         speed = np.sqrt(
             rec["vx"].astype(np.float64) ** 2
@@ -128,113 +105,6 @@ def from_events(events: EventStream, planes: Sequence[float] = REBOUND_PLANES) -
         rebounded_time=rebounded["time"].astype(np.float64),
         rebounded_diameter=rebounded["diameterI"].astype(np.float64),
         crossings=tuple(crossings),
-        source="events",
-    )
-
-
-def from_contacts_and_snapshots(
-    events: EventStream,
-    snapshots: Sequence[ParticleSnapshot],
-    wall_distance: float,
-    bonding_zone: float,
-    planes: Sequence[float] = REBOUND_PLANES,
-) -> ArrivalsRebounds:
-    """Arrivals and rebounds rebuilt from wall contacts and snapshots (fallback).
-
-    Used when the DEM does not write kinds 7-10. A particle arrives at its first
-    ``firstSprayedWallContact`` event (kind 6; kind 3 if the stream has no kind 6). It
-    has rebounded at the first snapshot after its arrival in which it is unbonded
-    (``nBonds`` = 0, or no ``nBonds`` array) and farther than the bonding zone from the
-    wall (x < L_w - bonding zone), or at its ``leftDomain`` event (kind 9) if unbonded
-    when last seen, or, without kind 9, at the first snapshot from which it is gone
-    while unbonded when last seen. Its rebound speed at plane d is |v| in the first
-    snapshot after its rebound where it is at least d from the wall moving away
-    (v_x < 0).
-
-    Sampling error, against the DEM's own kinds 7-10: rebound times lag by up to one
-    snapshot interval; a particle that leaves the zone and comes back between two
-    snapshots is missed; arrivals on the deposit without touching the wall are not
-    counted (arrived mass is low once a deposit builds up); rebounds after the last
-    snapshot are not counted; a rebound speed is taken up to v dt_snapshot past its
-    plane, after that much more drag.
-
-    Parameters
-    ----------
-    events : EventStream
-    snapshots : sequence of ParticleSnapshot
-    wall_distance : float
-        L_w [m].
-    bonding_zone : float
-        [m].
-    planes : sequence of float, default: (0.1, 0.2)
-
-    Returns
-    -------
-    ArrivalsRebounds
-    """
-    kind = "firstSprayedWallContact" if events.declares("firstSprayedWallContact") else None
-    arrived = _first_per_particle(events.of_kind(kind or "particleSprayedWall"))
-    arrival_time = dict(zip(arrived["idI"].tolist(), arrived["time"].tolist(), strict=True))
-    left = _first_per_particle(events.of_kind("leftDomain"))
-    left_time = dict(zip(left["idI"].tolist(), left["time"].tolist(), strict=True))
-
-    rebound_time: dict[int, float] = {}
-    last_seen_unbonded: dict[int, bool] = {}
-    previous: set[int] = set()
-    speeds: list[dict[int, tuple[float, float, float]]] = [{} for _ in planes]
-    for snap in snapshots:
-        ids = snap.ids.tolist()
-        present = set(ids)
-        unbonded = np.ones(snap.count, dtype=bool) if snap.n_bonds is None else snap.n_bonds == 0
-        x = snap.position[:, 0]
-        away = x < wall_distance - bonding_zone
-        for pid in previous - present:
-            if pid in arrival_time and pid not in rebound_time and last_seen_unbonded[pid]:
-                rebound_time[pid] = left_time.get(pid, snap.time)
-        for i, pid in enumerate(ids):
-            last_seen_unbonded[pid] = bool(unbonded[i])
-            t_arrival = arrival_time.get(pid)
-            if t_arrival is None or snap.time <= t_arrival:
-                continue
-            if pid not in rebound_time and unbonded[i] and away[i]:
-                rebound_time[pid] = snap.time
-            if pid in rebound_time and snap.velocity[i, 0] < 0.0:
-                for plane, found in zip(planes, speeds, strict=True):
-                    if pid not in found and wall_distance - x[i] >= plane:
-                        found[pid] = (
-                            snap.time,
-                            float(np.linalg.norm(snap.velocity[i])),
-                            float(snap.diameter[i]),
-                        )
-        previous = present
-    # Rebounds into the boundary after the last snapshot are known only from kind 9.
-    for pid, t in left_time.items():
-        arrived_before = pid in arrival_time and t > arrival_time[pid]
-        if arrived_before and pid not in rebound_time and last_seen_unbonded.get(pid, True):
-            rebound_time[pid] = t
-
-    diameter_of = dict(zip(arrived["idI"].tolist(), arrived["diameterI"].tolist(), strict=True))
-    order = sorted(rebound_time, key=rebound_time.get)
-    crossings = tuple(
-        Crossings(
-            distance=plane,
-            ids=np.array(list(found), dtype=np.int64),
-            time=np.array([v[0] for v in found.values()], dtype=np.float64),
-            speed=np.array([v[1] for v in found.values()], dtype=np.float64),
-            diameter=np.array([v[2] for v in found.values()], dtype=np.float64),
-        )
-        for plane, found in zip(planes, speeds, strict=True)
-    )
-    return ArrivalsRebounds(
-        arrived_id=arrived["idI"].astype(np.int64),
-        arrived_time=arrived["time"].astype(np.float64),
-        arrived_diameter=arrived["diameterI"].astype(np.float64),
-        arrived_y=arrived["y"].astype(np.float64),
-        rebounded_id=np.array(order, dtype=np.int64),
-        rebounded_time=np.array([rebound_time[p] for p in order], dtype=np.float64),
-        rebounded_diameter=np.array([diameter_of[p] for p in order], dtype=np.float64),
-        crossings=crossings,
-        source="snapshots",
     )
 
 

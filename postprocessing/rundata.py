@@ -21,9 +21,7 @@ from postprocessing.particles import (
 )
 from postprocessing.rebound import (
     ArrivalsRebounds,
-    from_contacts_and_snapshots,
     from_events,
-    has_rebound_events,
 )
 from postprocessing.runinfo import RunInfo, run_info
 from postprocessing.scene import Scene, scene_from_parameters
@@ -169,15 +167,10 @@ class RunData:
 
     @cached_property
     def arrivals(self) -> ArrivalsRebounds | None:
-        """Arrivals and rebounds: from the DEM's events, else rebuilt from snapshots."""
-        events = self.events
-        if events is None or self.scene is None:
+        """Arrivals and rebounds, from the DEM's events (kinds 7, 8 and 10)."""
+        if self.events is None or self.scene is None:
             return None
-        if has_rebound_events(events):
-            return from_events(events)
-        return from_contacts_and_snapshots(
-            events, self.snapshots, self.scene.wall_distance, self.scene.bonding_zone
-        )
+        return from_events(self.events)
 
     @cached_property
     def end_time(self) -> float:

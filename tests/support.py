@@ -25,8 +25,6 @@ from pathlib import Path
 import numpy as np
 from casesetup import load_parameters
 
-from postprocessing.events import DOCUMENTED_KINDS
-
 ROOT = Path(__file__).resolve().parents[1]
 CASES = ROOT / "cases"
 TEST_CASES = ROOT / "tests" / "cases"
@@ -127,6 +125,17 @@ def write_snapshot(
     return path
 
 
+def documented_kinds() -> dict[str, int]:
+    """Event kind name -> number, from the kind table of docs/formats.md (the contract the
+    DEM's own table, coupling/liggghts/src/collision_event_kinds.h, must match)."""
+    text = (ROOT / "docs" / "formats.md").read_text()
+    rows = re.findall(r"^\| (\d+) \| (\w+) \|", text, flags=re.MULTILINE)
+    return {name: int(number) for number, name in rows}
+
+
+EVENT_KINDS = documented_kinds()
+
+
 def event_records(rows: list[dict]) -> np.ndarray:
     """Records of the documented dtype; missing fields are 0 (idJ -1)."""
     records = np.zeros(len(rows), dtype=DTYPE)
@@ -134,7 +143,7 @@ def event_records(rows: list[dict]) -> np.ndarray:
     for i, row in enumerate(rows):
         for key, value in row.items():
             if key == "kind" and isinstance(value, str):
-                value = DOCUMENTED_KINDS[value]
+                value = EVENT_KINDS[value]
             records[i][key] = value
     return records
 
@@ -147,9 +156,11 @@ def write_events(
     part: bool = False,
     kinds: dict[str, int] | None = None,
     tail: bytes = b"",
+    rebound_planes: tuple[float, ...] = (0.1, 0.2),
 ) -> Path:
-    """Write ``events.<rank>.bin`` (or ``.bin.part``): JSON header line + packed records."""
-    kinds = DOCUMENTED_KINDS if kinds is None else kinds
+    """Write ``events.<rank>.bin`` (or ``.bin.part``): JSON header line + packed records,
+    as the DEM does (``liggghts_inputs/shotcrete/output.lmp``'s rebound planes)."""
+    kinds = EVENT_KINDS if kinds is None else kinds
     header = {
         "format": "shotcrete-events",
         "version": 1,
@@ -157,6 +168,7 @@ def write_events(
         "nRanks": n_ranks,
         "record": RECORD,
         "kinds": {str(number): name for name, number in kinds.items()},
+        "reboundPlanes": list(rebound_planes),
     }
     events_dir.mkdir(parents=True, exist_ok=True)
     path = events_dir / f"events.{rank}.bin{'.part' if part else ''}"

@@ -25,24 +25,13 @@ import meshio
 import numpy as np
 import pytest
 from conftest import ROOT, run
+from support import documented_kinds
 
 INPUTS = ROOT / "liggghts_inputs" / "verification"
 
-KIND = {
-    "particleParticle": 1,
-    "particleNozzleWall": 2,
-    "particleSprayedWall": 3,
-    "bondFormed": 4,
-    "bondBroken": 5,
-    "firstSprayedWallContact": 6,
-    "arrived": 7,
-    "rebounded": 8,
-    "leftDomain": 9,
-    "reboundPlaneCrossing": 10,
-    "coatOnlyParticleParticle": 11,
-    "coatOnlyNozzleWall": 12,
-    "coatOnlySprayedWall": 13,
-}
+# Kind name -> number, from docs/formats.md; every header the DEM writes must declare
+# exactly these (its own table: coupling/liggghts/src/collision_event_kinds.h).
+KIND = documented_kinds()
 FLAG_OPEN = 1
 
 
@@ -90,6 +79,7 @@ def read_events(directory: Path, prefix: str = "events") -> tuple[list[dict], np
         parts.append(np.frombuffer(body, dtype=dtype))
     assert paths and len(paths) == headers[0]["nRanks"]
     assert sorted(h["rank"] for h in headers) == list(range(len(paths)))
+    assert all(h["kinds"] == {str(k): name for name, k in KIND.items()} for h in headers)
     return headers, np.concatenate(parts)
 
 
@@ -182,6 +172,7 @@ def test_scripted_sequence_counted_exactly(tmp_path: Path, nprocs: int, rebuild_
     log = liggghts("in.collisionSequence", variables, tmp_path, nprocs)
     headers, records = read_events(tmp_path / "events")
     assert headers[0]["nRanks"] == nprocs
+    assert all(h["reboundPlanes"] == [0.01, 0.02] for h in headers)  # rebound_planes 2 0.01 0.02
     assert counts(records) == EXPECTED
 
     # Nothing is written twice (pairs seen by two ranks, history handed over).

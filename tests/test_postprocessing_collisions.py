@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from support import write_events
+from support import EVENT_KINDS, write_events
 
 from postprocessing.collisions import collision_metrics
-from postprocessing.events import DOCUMENTED_KINDS, find_event_files, read_events
+from postprocessing.events import find_event_files, read_events
 
 WALL = 1.2
 
@@ -98,7 +98,7 @@ def test_known_event_file_gives_known_counts(tmp_path) -> None:
 
 def test_stream_without_coat_kinds_has_no_coat_counts(tmp_path) -> None:
     """A stream written before kinds 11-13 existed: no coat counts (not zeros)."""
-    old_kinds = {name: k for name, k in DOCUMENTED_KINDS.items() if k <= 10}
+    old_kinds = {name: k for name, k in EVENT_KINDS.items() if k <= 10}
     write_events(
         tmp_path, [{"kind": "particleSprayedWall", "time": 0.1, "x": WALL}], kinds=old_kinds
     )

@@ -7,9 +7,11 @@ packed records built from the header's dtype, exactly as the format document giv
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
-from support import write_events, write_snapshot
+from support import RECORD, write_events, write_snapshot
 
 from postprocessing.errors import CorruptInputError, MissingInputError
 from postprocessing.events import find_event_files, read_events
@@ -89,6 +91,20 @@ def test_empty_and_arrayless_snapshots_are_refused(tmp_path) -> None:
 # --- events ------------------------------------------------------------------------------
 
 
+def _header_without(key: str) -> bytes:
+    header = {
+        "format": "shotcrete-events",
+        "version": 1,
+        "rank": 0,
+        "nRanks": 1,
+        "record": RECORD,
+        "kinds": {"1": "particleParticle"},
+        "reboundPlanes": [0.1],
+    }
+    del header[key]
+    return json.dumps(header).encode() + b"\n"
+
+
 def test_event_stream_merges_ranks_in_time_order(tmp_path) -> None:
     write_events(
         tmp_path,
@@ -149,6 +165,9 @@ def test_missing_rank_is_named(tmp_path) -> None:
             b'{"format": "shotcrete-events", "version": 1, "record": [["kind", "<u2"]]}\n',
             "lacks fields",
         ),
+        # The kinds and the rebound planes are the DEM's, in its header; no reader default.
+        (_header_without("kinds"), "header has no 'kinds'"),
+        (_header_without("reboundPlanes"), "header has no 'reboundPlanes'"),
     ],
 )
 def test_bad_headers_are_refused_naming_the_file(tmp_path, content, message) -> None:

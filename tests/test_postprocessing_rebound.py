@@ -1,27 +1,20 @@
 """Rebound ratio and rebound speeds from scripted arrivals and departures.
 
-The same scripted history is given twice: as the DEM's own events (kinds 7, 8, 10) and,
-for the fallback, as first wall contacts (kind 6) plus particle snapshots. Both must
-give the ratio computed by hand from the masses.
+The scripted history is given as the DEM's own events (kinds 7, 8, 10); it must give the
+ratio computed by hand from the masses, and the rebound speeds at the planes the stream's
+header declares.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-from support import write_events, write_snapshot
+from support import write_events
 
-from postprocessing.events import DOCUMENTED_KINDS, find_event_files, read_events
-from postprocessing.rebound import (
-    first_wall_impacts,
-    from_contacts_and_snapshots,
-    from_events,
-    has_rebound_events,
-    rebound_metrics,
-)
-from postprocessing.snapshots import read_snapshot
+from postprocessing.events import find_event_files, read_events
+from postprocessing.rebound import first_wall_impacts, from_events, rebound_metrics
 
-WALL, ZONE, DENSITY = 1.2, 0.1, 2100.0
+WALL, DENSITY = 1.2, 2100.0
 CLASSES = (0.004, 0.006, 0.008, 0.010, 0.012)
 
 # Ten 4 mm particles (ids 1-10) and ten 12 mm (ids 11-20) arrive at t = 0.10-0.29 s;
@@ -60,7 +53,6 @@ def test_rebound_ratio_from_the_dems_events(tmp_path) -> None:
     ]
     write_events(tmp_path, rows)
     events = read_events(find_event_files(tmp_path), progress=False)
-    assert has_rebound_events(events)
     record = from_events(events)
     edges = np.array([0.0, 0.2, 0.3, 0.4])
     metrics = rebound_metrics(record, CLASSES, DENSITY, edges)
@@ -79,75 +71,13 @@ def test_rebound_ratio_from_the_dems_events(tmp_path) -> None:
     assert record.arrived_y.mean() == pytest.approx(-0.1)
 
 
-def _fallback_run(tmp_path):
-    """Snapshots every 0.05 s of the scripted history, and kind-6 contacts only."""
-    kinds = {k: v for k, v in DOCUMENTED_KINDS.items() if v <= 6 or v == 9}
-    rows = [
-        {
-            "kind": "firstSprayedWallContact",
-            "idI": p,
-            "time": t,
-            "diameterI": DIAMETER[p],
-            "x": WALL,
-            "y": -0.12,
-        }
-        for p, t in ARRIVALS.items()
-    ]
-    # id 3 leaves the domain (kind 9) between two snapshots, id 11 after the last one.
-    rows += [
-        {"kind": "leftDomain", "idI": 3, "time": 0.33, "diameterI": 0.004},
-        {"kind": "leftDomain", "idI": 11, "time": 0.47, "diameterI": 0.012},
-    ]
-    write_events(tmp_path / "DEM/post/events", rows, kinds=kinds)
-    snaps = []
-    for step, t in enumerate(np.round(np.arange(0.05, 0.46, 0.05), 10)):
-        ids, pos, vel, bonds = [], [], [], []
-        for p, ta in ARRIVALS.items():
-            if p == 3 and t > 0.33:
-                continue
-            if t < ta:  # flying in
-                x = WALL - 20.0 * (ta - t)
-                (
-                    ids.append(p),
-                    pos.append([max(x, 0.0), 0, 0]),
-                    vel.append([20, 0, 0]),
-                    bonds.append(0),
-                )
-            elif p in (1, 2) and t >= REBOUNDS[p] - 0.04:  # flying back beyond the zone
-                (
-                    ids.append(p),
-                    pos.append([WALL - 0.25, 0, 0]),
-                    vel.append([-5, 0, 0]),
-                    bonds.append(0),
-                )
-            else:  # at the wall: bonded, except the rebounders before they leave
-                ids.append(p), pos.append([WALL - 0.01, 0, 0]), vel.append([0, 0, 0])
-                bonds.append(0 if p in (1, 2, 3, 11) else 1)
-        d = [DIAMETER[p] for p in ids]
-        snaps.append(
-            read_snapshot(
-                write_snapshot(tmp_path / "DEM/post", step, t, pos, vel, d, ids=ids, n_bonds=bonds)
-            )
-        )
-    return read_events(find_event_files(tmp_path / "DEM/post/events"), progress=False), snaps
-
-
-def test_rebound_ratio_fallback_from_contacts_and_snapshots(tmp_path) -> None:
-    events, snaps = _fallback_run(tmp_path)
-    assert not has_rebound_events(events)
-    record = from_contacts_and_snapshots(events, snaps, WALL, ZONE)
-    assert record.source == "snapshots"
-    assert sorted(record.rebounded_id.tolist()) == [1, 2, 3, 11]
-    metrics = rebound_metrics(record, CLASSES, DENSITY, np.array([0.0, 0.5]))
-    assert metrics.ratio == pytest.approx(EXPECTED_TOTAL, rel=1e-6)
-    # Rebound times are known to the snapshot interval (0.05 s) or the leftDomain event.
-    times = dict(zip(record.rebounded_id.tolist(), record.rebounded_time.tolist(), strict=True))
-    assert times[1] == pytest.approx(0.15) and times[2] == pytest.approx(0.25)
-    assert times[3] == pytest.approx(0.33) and times[11] == pytest.approx(0.47)
-    # Rebound speed at 0.1 and 0.2 m: the first snapshot beyond the plane moving away.
-    near, far = record.crossings
-    assert sorted(near.ids.tolist()) == [1, 2] and set(near.speed.tolist()) == {5.0}
-    assert sorted(far.ids.tolist()) == [1, 2]
+def test_rebound_planes_come_from_the_header(tmp_path) -> None:
+    # A DEM run with one plane at 0.05 m (fix collision/events rebound_planes 1 0.05).
+    rows = [{"kind": "reboundPlaneCrossing", "idI": 4, "time": 0.2, "vx": -2.0, "value1": 0.05}]
+    write_events(tmp_path, rows, rebound_planes=(0.05,))
+    record = from_events(read_events(find_event_files(tmp_path), progress=False))
+    (plane,) = record.crossings
+    assert plane.distance == 0.05 and plane.ids.tolist() == [4] and plane.speed.tolist() == [2.0]
 
 
 def test_first_wall_impacts_marked_stuck_or_rebounded(tmp_path) -> None:

@@ -11,9 +11,7 @@ from casesetup.paste import PasteLaw, paste_law
 
 from postprocessing import figures
 from postprocessing.rebound import (
-    REBOUND_PLANES,
     first_wall_impacts,
-    from_contacts_and_snapshots,
     from_events,
     rebound_metrics,
 )
@@ -22,7 +20,6 @@ from postprocessing.rundata import RunData
 from postprocessing.sections.common import (
     Row,
     Section,
-    SkipSection,
     definition,
     fmt,
     need_events,
@@ -36,11 +33,6 @@ def rebound_section(run: RunData, out: Path) -> Section:
     """Rebound ratio by mass (total, by size, over time) and rebound speeds."""
     need_events(run)
     record = run.arrivals
-    if record.source == "snapshots" and not run.snapshot_paths:
-        raise SkipSection(
-            "the DEM wrote no arrival/rebound events (kinds 7-8) and there are no "
-            "particle snapshots to rebuild them from"
-        )
     scene = run.scene
     metrics = rebound_metrics(record, scene.diameters, scene.particle_density, run.time_edges)
     window = run.window
@@ -60,7 +52,7 @@ def rebound_section(run: RunData, out: Path) -> Section:
             }
         )
     section.metrics = {
-        "source": record.source,
+        "source": "events",  # the DEM's kinds 7, 8, 10 (there is no other source now)
         "arrivedMass": metrics.arrived_mass,
         "reboundedMass": metrics.rebounded_mass,
         "arrivedCount": int(record.arrived_id.size),
@@ -84,14 +76,7 @@ def rebound_section(run: RunData, out: Path) -> Section:
             "ratio": in_window.ratio,
         },
     }
-    section.rows.append(
-        Row(
-            "source of arrivals and rebounds",
-            "DEM events (kinds 7, 8, 10)"
-            if record.source == "events"
-            else "fallback: wall contacts + snapshots (see note)",
-        )
-    )
+    section.rows.append(Row("source of arrivals and rebounds", "DEM events (kinds 7, 8, 10)"))
     section.rows.append(
         Row(
             "rebound ratio by mass, total",
@@ -118,7 +103,6 @@ def rebound_section(run: RunData, out: Path) -> Section:
                 paper_text(key, "m/s") if key in PAPER else "",
             )
         )
-    source = from_events if record.source == "events" else from_contacts_and_snapshots
     section.definitions = [
         ("rebound ratio", definition(rebound_metrics)),
         (
@@ -127,14 +111,8 @@ def rebound_section(run: RunData, out: Path) -> Section:
             "[T0, T1]): rebound and arrival mass flows over the window, equal to R in a "
             "steady window and free of the end-of-run bias of late arrivals.",
         ),
-        ("arrived, rebounded, rebound speed", definition(source)),
+        ("arrived, rebounded, rebound speed", definition(from_events)),
     ]
-    if record.source != "events":
-        section.notes.append(
-            "The DEM's stream has no arrival/rebound kinds: arrivals and rebounds "
-            "were rebuilt from first wall contacts and snapshots, with the sampling "
-            "error stated in the definition."
-        )
     section.notes.append(
         "R near the end of the run is biased low: the last arrivals have had "
         "little time to rebound."
@@ -163,7 +141,7 @@ def rebound_section(run: RunData, out: Path) -> Section:
         (
             "rebound_speed.png",
             "Speeds of rebounding particles at "
-            f"{', '.join(f'{d:g}' for d in REBOUND_PLANES)} m from the wall",
+            f"{', '.join(f'{c.distance:g}' for c in record.crossings)} m from the wall",
         ),
     ]
     _first_impacts(run, section, out)

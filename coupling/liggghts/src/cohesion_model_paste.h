@@ -105,12 +105,7 @@ namespace ContactModels
         // coat encounters are tracked where collisions are (surface model "events",
         // constructed before this model)
         if (!isWall_ && cmb->get_history_offset("eventLastStep") >= 0)
-        {
-            typedef FixCollisionEvents FCE;
-            coatOffset_ = hsetup->add_history_value(FCE::coatSlotName(0), "0");
-            for (int s = 1; s < FCE::N_CONTACT_SLOTS; s++)
-                hsetup->add_history_value(FCE::coatSlotName(s), "0");
-        }
+            coatOffset_ = FixCollisionEvents::addHistory(hsetup, true);
     }
 
     void registerSettings(Settings & settings)

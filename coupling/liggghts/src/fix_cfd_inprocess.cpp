@@ -99,19 +99,6 @@ void FixCfdInprocess::setParticle(int i, double K, const double *uf, const doubl
   }
 }
 
-void FixCfdInprocess::clearAll()
-{
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; ++i) {
-    fixK_->vector_atom[i] = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      fixUf_->array_atom[i][c] = 0.0;
-      fixFExplicit_->array_atom[i][c] = 0.0;
-      fixDragFrozen_->array_atom[i][c] = 0.0;
-    }
-  }
-}
-
 void FixCfdInprocess::addForces(bool setup)
 {
   const int nlocal = atom->nlocal;

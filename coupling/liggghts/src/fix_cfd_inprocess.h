@@ -56,9 +56,6 @@ class FixCfdInprocess : public Fix {
   // Set the coupling data of owned atom i (local index).
   void setParticle(int i, double K, const double *uf, const double *fExplicit);
 
-  // Zero all coupling data (e.g. one-way runs with the drag switched off).
-  void clearAll();
-
   // Drag impulse given to this rank's atoms since the last reset [N s]
   // (completed half kicks; see post_force).
   const double *dragImpulse() const { return impulse_; }

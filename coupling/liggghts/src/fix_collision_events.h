@@ -34,6 +34,12 @@
     Pairs shared by two ranks (newton off) are seen on both: the owner of
     the particle with the smaller id writes.
 
+    The parts, one file each: the fix itself (arguments, set-up, LIGGGHTS
+    hooks, restart: fix_collision_events.cpp), the event file (event_file.h),
+    the contact life-cycle tracker (contacts and coat encounters: onset,
+    peak, end, record; collision_contacts.cpp) and the rebound and bond
+    events (collision_rebound.cpp). The kinds: collision_event_kinds.h.
+
     SPDX-License-Identifier: GPL-3.0-or-later
 ------------------------------------------------------------------------- */
 
@@ -51,6 +57,8 @@ FixStyle(collision/events,FixCollisionEvents)
 #include <string>
 #include <vector>
 #include "fix.h"
+#include "collision_event_kinds.h"
+#include "event_file.h"
 #include "fix_property_atom.h"
 #include "sprayed_wall_zone.h"
 #include "update.h"
@@ -59,12 +67,7 @@ namespace LAMMPS_NS {
 
 class FixCollisionEvents : public Fix {
  public:
-  enum Kind {
-    PARTICLE_PARTICLE = 1, PARTICLE_NOZZLE_WALL = 2, PARTICLE_SPRAYED_WALL = 3,
-    BOND_FORMED = 4, BOND_BROKEN = 5, FIRST_SPRAYED_WALL_CONTACT = 6, ARRIVED = 7,
-    REBOUNDED = 8, LEFT_DOMAIN = 9, REBOUND_PLANE_CROSSING = 10,
-    COAT_PARTICLE_PARTICLE = 11, COAT_NOZZLE_WALL = 12, COAT_SPRAYED_WALL = 13
-  };
+  typedef CollisionEventKinds::Kind Kind;
   enum Wall { NOZZLE_WALL = 0, SPRAYED_WALL = 1, N_WALLS = 2 };
 
   // State of one open contact, per pair in its contact history and per particle and
@@ -74,8 +77,24 @@ class FixCollisionEvents : public Fix {
   // when the pair is seen from the other particle (newton flag 0 for every slot).
   enum ContactSlot { LAST_STEP = 0, ONSET_STEP, ONSET_TIME, PACKED, N_CONTACT_SLOTS = PACKED + 4 };
   enum PackedValue { X = 0, Y, Z, VX, VY, VZ, VN, PEAK_FN, N_PACKED };
-  static const char *contactSlotName(int slot);
-  static const char *coatSlotName(int slot);
+
+  // the N_CONTACT_SLOTS history values of a contact (surface model "events") or of a
+  // coat encounter (cohesion models), added to a pair style's contact history; returns
+  // the offset of the first
+  template <class HistorySetup>
+  static int addHistory(HistorySetup *hsetup, bool coat)
+  {
+    static const char *const contactNames[N_CONTACT_SLOTS] = {
+        "eventLastStep", "eventOnsetStep", "eventOnsetTime", "eventOnset0", "eventOnset1",
+        "eventOnset2", "eventOnset3"};
+    static const char *const coatNames[N_CONTACT_SLOTS] = {
+        "coatLastStep", "coatOnsetStep", "coatOnsetTime", "coatOnset0", "coatOnset1",
+        "coatOnset2", "coatOnset3"};
+    const char *const *names = coat ? coatNames : contactNames;
+    const int offset = hsetup->add_history_value(names[0], "0");
+    for (int s = 1; s < N_CONTACT_SLOTS; s++) hsetup->add_history_value(names[s], "0");
+    return offset;
+  }
 
   FixCollisionEvents(class LAMMPS *, int, char **);
   ~FixCollisionEvents();
@@ -91,9 +110,9 @@ class FixCollisionEvents : public Fix {
   void write_restart(FILE *);
   void restart(char *);
 
-  // --- called by the contact models (update passes only) ---
+  // --- contact life cycle, called by the contact models (update passes only) ---
   // surface model "events", pair instance: history slots of this contact
-  void registerPairHistory(int offset);
+  void registerPairHistory(int offset) { pairOffset_ = offset; }
   // cri: distance from the centre of i to the contact point; hist: the 7 slots
   inline void pairContactStep(int i, int j, const double *en, double cri, double vn, double *hist)
   {
@@ -116,13 +135,10 @@ class FixCollisionEvents : public Fix {
     if (state[LAST_STEP] == 0.0 || state[LAST_STEP] != step - 1.0) wallOnset(wall, i, en, r, vn, state);
     state[LAST_STEP] = step;
   }
-  // cohesion model "bond"; j = -1 for a bond to a wall (wall = wallIndex(mesh) or -1)
-  void bondFormed(int i, int j, int wall, const double *point);
-  void bondBroken(int i, int j, const double *point, double sigma, double tau, double age);
 
-  // --- cohesion models "bond" and "paste" (update passes only): one step in which the
-  // cohesion acts; cri: centre of i to the middle of the gap or overlap, Fn: the
-  // magnitude of the cohesion's normal force, hist: the encounter's N_CONTACT_SLOTS
+  // cohesion models "bond" and "paste": one step in which the cohesion acts; cri: centre
+  // of i to the middle of the gap or overlap, Fn: the magnitude of the cohesion's normal
+  // force, hist: the encounter's N_CONTACT_SLOTS
   void registerCoatPairHistory(int offset) { coatPairOffset_ = offset; }
   inline void coatPairStep(int i, int j, const double *en, double cri, double vn, double Fn, double *hist)
   {
@@ -143,41 +159,31 @@ class FixCollisionEvents : public Fix {
     contactPeak(Fn, state);
   }
 
- private:
-  struct Record {
-    int kind, flags, idI, idJ;
-    double time;
-    double x[3], v[3];
-    double diameterI, value1, value2, value3;
-  };
+  // --- bond events, called by cohesion model "bond"; j = -1 for a bond to a wall
+  // (wall = wallIndex(mesh) or -1) ---
+  void bondFormed(int i, int j, int wall, const double *point);
+  void bondBroken(int i, int j, const double *point, double sigma, double tau, double age);
 
-  std::string path_;                 // events.<rank>.bin
-  FILE *file_;
-  long committed_;                   // file size without the tail of open contacts
-  std::vector<unsigned char> buffer_;
+ private:
+  typedef EventFile::Record Record;
+
+  // the fix (fix_collision_events.cpp)
+  EventFile *file_;
   std::vector<std::string> wallMeshIds_[N_WALLS]; // fix mesh/surface IDs of each wall
   std::vector<const Fix *> wallMeshes_[N_WALLS];
-  std::vector<double> reboundPlanes_;
-  bool haveSprayedWall_;
-  SHOTCRETE_PARAMS::SprayedWallZone zone_;  // needed with sprayed_wall
-
   class PairGran *pair_;
-  int pairOffset_;                   // -1: pair style has no surface model "events"
-  int coatPairOffset_;               // -1: pair style keeps no coat encounters
-  class FixPropertyAtom *flags_;     // per particle: bits of the rebound bookkeeping
-  FixPropertyAtom *wallState_[N_WALLS]; // per particle and wall: N_CONTACT_SLOTS
-  FixPropertyAtom *coatWallState_[N_WALLS]; // the same for coat-only encounters
   class FixPropertyAtom *bondCount_;
   bool needGhostFlags_;
-
   FixPropertyAtom *addWallState(const char *name);
-  void openFile();
-  void resumeFile(long offset);
-  void append(const Record &rec);
-  void flushBuffer();
-  void writeTail();
-  double now() const;
+  std::string headerFields() const;
+  double now() const { return update->get_cur_time(); }
   bool recordsPair(int i, int j) const;
+
+  // the contact life-cycle tracker (collision_contacts.cpp)
+  int pairOffset_;                   // -1: pair style has no surface model "events"
+  int coatPairOffset_;               // -1: pair style keeps no coat encounters
+  FixPropertyAtom *wallState_[N_WALLS]; // per particle and wall: N_CONTACT_SLOTS
+  FixPropertyAtom *coatWallState_[N_WALLS]; // the same for coat-only encounters
   static inline float packed(const double *state, int k)
   {
     float value;
@@ -189,23 +195,36 @@ class FixCollisionEvents : public Fix {
     const float f = float(value);
     memcpy(reinterpret_cast<char *>(state + PACKED) + k * sizeof(float), &f, sizeof(float));
   }
+  void startState(double *state, const double *point, const double *velocity, double vn) const;
   void pairOnset(int i, int j, const double *en, double cri, double vn, double *hist);
   void wallOnset(int wall, int i, const double *en, double r, double vn, double *state);
-  void contactRecord(int kind, int idI, int idJ, double diameterI, const double *state, int flags,
-                     Record &rec) const;
-  void pairRecord(int i, int j, const double *hist, int flags, Record &rec) const;
-  void coatPairRecord(int i, int j, const double *hist, int flags, Record &rec) const;
-  bool coatTouched(const double *coat, const double *contact) const;
   void coatPairOnset(int i, int j, const double *en, double cri, double vn, double *hist);
   void coatWallOnset(int wall, int i, const double *en, double r, double vn, double *state);
-  void particleEvent(int kind, int i, double value1 = 0.0);
-  void appendBondRecord(int kind, int i, int j, const double *point, double value1, double value2,
-                        double value3);
+  void writeContact(int kind, int idI, int idJ, double diameterI, const double *state, bool open);
+  void writePair(int kind, int i, int j, const double *state, bool open);
+  bool coatTouched(const double *coat, const double *contact) const;
+  // write and close the contacts and encounters whose last step is before `before`
+  // (leaving: also those of particles leaving the domain); tail: write them as still
+  // open at the end of the run (flags bit 0) and keep them open
   void closeEndedPairsInPartners(double before, bool leaving);
-  void closeEndedPairsInList(double before);
-  void closeEndedWallContacts(double before, bool leaving);
+  void closeEndedPairsInList(double before, bool tail);
+  void closeEndedWallContacts(double before, bool leaving, bool tail);
+
+  // the rebound and bond events (collision_rebound.cpp)
+  class FixPropertyAtom *flags_;     // per particle: bits of the rebound bookkeeping
+  std::vector<double> reboundPlanes_;
+  bool haveSprayedWall_;
+  SHOTCRETE_PARAMS::SprayedWallZone zone_;  // needed with sprayed_wall
+  bool hasLeft(int i) const;
+  bool isDeposited(int i) const;
+  void touchedDeposit(int i, int j);
+  void touchedSprayedWall(int i);
   void arrive(int i);
-  void readWallPlane();
+  bool markLeaving();
+  void updateRebounds();
+  void particleEvent(int kind, int i, double value1 = 0.0);
+  void writeBond(int kind, int i, int j, const double *point, double value1, double value2,
+                 double value3);
 };
 
 }

@@ -52,10 +52,7 @@ namespace ContactModels
     {
         if (!isWall_)
         {
-            typedef FixCollisionEvents FCE;
-            historyOffset_ = hsetup->add_history_value(FCE::contactSlotName(0), "0");
-            for (int s = 1; s < FCE::N_CONTACT_SLOTS; s++)
-                hsetup->add_history_value(FCE::contactSlotName(s), "0");
+            historyOffset_ = FixCollisionEvents::addHistory(hsetup, false);
             cmb->add_history_offset("eventLastStep", historyOffset_);
         }
     }

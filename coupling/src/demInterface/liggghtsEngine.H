@@ -130,9 +130,6 @@ public:
     //  [N s]; resets the sum
     void takeDragImpulse(double impulse[3]);
 
-    //- Direct access for the coupling layer
-    LAMMPS_NS::LAMMPS* lammps() const { return lmp_; }
-
 private:
 
     bool firstRun_;
