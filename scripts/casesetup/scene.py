@@ -20,9 +20,6 @@ from casesetup.parameters import CaseParameters
 
 JET_AXIS = (1.0, 0.0, 0.0)
 EXIT_X = 0.0  # [m] the nozzle exit plane
-# Distances from the wall where rebound speeds are taken (SPEC section 6, seed 001
-# Fig. 11); liggghts_inputs/*/output.lmp writes the same planes into the event file.
-REBOUND_PLANES = (0.1, 0.2)
 
 
 @dataclass(frozen=True)
@@ -35,13 +32,10 @@ class Scene:
         The nozzle's inner profile (and wall thickness, 0 for a case without the body).
     wall_distance : float
         L_w: the sprayed wall is the plane x = L_w.
-    rebound_planes : tuple of float
-        Distances from the wall at which rebound speeds are read.
     """
 
     nozzle: NozzleGeometry
     wall_distance: float
-    rebound_planes: tuple[float, ...] = REBOUND_PLANES
 
     @property
     def jet_axis(self) -> tuple[float, float, float]:
