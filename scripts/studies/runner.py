@@ -181,8 +181,8 @@ def run_level(
     name : str
         The level.
     rerun : bool, default: False
-        Run again a level that has a ``level.json`` (its directory is not cleaned: the
-        Allrun skips the steps whose logs exist).
+        Run again a level that has a ``level.json``, from the start (``Allrun -fresh``:
+        the Allrun would otherwise refuse results made from other inputs, or skip them).
     nice : int, default: 0
         Niceness of the run (``nice -n``).
     report : bool, default: True
@@ -202,7 +202,9 @@ def run_level(
     done = read_level_result(level_dir)
     if done is not None and not rerun and done.get("status") != "running":
         return LevelResult(name, done["status"], done)
-    command = study.commands[name]
+    command = list(study.commands[name])
+    if done is not None and rerun and Path(command[0]).name == "Allrun":
+        command.append("-fresh")
     prefix = ["nice", "-n", str(nice)] if nice else []
     data: dict[str, Any] = {
         "name": name,
