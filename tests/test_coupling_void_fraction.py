@@ -3,13 +3,20 @@ particle size (SPEC section 5).
 
 The same fixed cloud of 201 spheres of 8 mm (same LIGGGHTS seed) is put on two meshes
 of 5 mm and 3 mm cells; the solver writes voidFraction after one step. Reference: the
-solid fraction 1 - alpha on the other mesh (what the smoothing spreads), trilinearly
-interpolated to the coarse cell centres. Tolerance 5 % of the peak solid fraction
-(issue), everywhere, with the case's smoothing length of three particle diameters
-(measured 1.7 %, two implicit passes of L^2/2: the one-pass kernel of 3-D diffusion is
-singular at the particle, e^(-r/L)/(4 pi L^2 r), and its value in the particle's cell
-grows as 1/h: 15 % here, docs/coupling.md). With a length of one diameter the comparison
-must fail (a check that the test can fail; measured 19 %); without spreading
+solid fraction s = 1 - alpha on the other mesh, trilinearly interpolated to the coarse
+cell centres. The tolerance is stated on s, not on alpha: s is what the particles
+deposit and the smoothing spreads, and alpha = 1 - s near 1 hides a mesh-dependent
+kernel (the one-pass kernel below differs by 15 % of the peak s between the meshes, only
+2.5 % in alpha). Tolerance 5 % of the peak solid fraction, in every cell, with the
+case's smoothing length of three particle diameters. Why 5 %: what the solid fraction
+feeds is the drag's voidage factor alpha^-1.65 (Wen-Yu), which changes by 1.65 ds/alpha:
+at this cloud's peak (s = 0.106, alpha = 0.894) 5 % of s is ds = 0.0053, a 1.0 % change
+of the drag, the tolerance of the single-particle drag tests (test_coupling_single_particle).
+Measured 1.7 % of the peak (ds = 0.0018; peaks 0.1056 on both meshes), two implicit passes
+of L^2/2: the one-pass kernel of 3-D diffusion is singular at the particle,
+e^(-r/L)/(4 pi L^2 r), and its value in the particle's cell grows as 1/h (15 % here,
+docs/coupling.md). With a length of one diameter the comparison must fail (a check that
+the test can fail; measured 18.7 %, ds = 0.063); without spreading
 (smoothing none) the solver must refuse the run, since the raw solid volume of an 8 mm
 sphere is 2-20 times a 3-5 mm cell. The total solid volume (integral of 1 - alpha) must
 equal the particle volume on both meshes (conservative smoothing, unclipped here), to

@@ -74,6 +74,19 @@ liggghtsEngine::liggghtsEngine
 
     LAMMPS_NS::Fix* fix = lmp_->modify->find_fix_style("cfd/inprocess", 0);
     couplingFix_ = static_cast<LAMMPS_NS::FixCfdInprocess*>(fix);
+
+    // The set-up of the first run after a fix property/atom is created resets
+    // that property of every particle (Modify::setup), unless it was read from
+    // a restart, so the coupling data of the first exchange were wiped: the
+    // particles felt no drag in the first CFD step while the air took its
+    // reaction (2.9e-3 of the momentum of tests/test_coupling_momentum.py).
+    // Then one set-up here, before any exchange.
+    const int k = lmp_->modify->find_fix("cfdDragCoefficient");
+    const LAMMPS_NS::Fix* K = k >= 0 ? lmp_->modify->fix[k] : nullptr;
+    if (K && K->just_created && K->create_attribute && !K->recent_restart)
+    {
+        command("run 0 post no");
+    }
 }
 
 
@@ -172,9 +185,29 @@ localParticles liggghtsEngine::particles() const
     p.mass.assign(atom.rmass, atom.rmass + n);
     p.x.reserve(3*n);
     p.v.reserve(3*n);
+    // LIGGGHTS wraps a particle across a periodic boundary only when it
+    // rebuilds its neighbour lists; in between, the centre may lie up to half
+    // the skin outside the box, where the air mesh has no cell. The periodic
+    // image inside the box is the one the mesh holds.
+    const LAMMPS_NS::Domain& domain = *lmp_->domain;
     for (int i = 0; i < n; ++i)
     {
-        p.x.insert(p.x.end(), atom.x[i], atom.x[i] + 3);
+        for (int c = 0; c < 3; ++c)
+        {
+            double x = atom.x[i][c];
+            if (domain.periodicity[c])
+            {
+                if (x < domain.boxlo[c])
+                {
+                    x += domain.prd[c];
+                }
+                else if (x >= domain.boxhi[c])
+                {
+                    x -= domain.prd[c];
+                }
+            }
+            p.x.push_back(x);
+        }
         p.v.insert(p.v.end(), atom.v[i], atom.v[i] + 3);
     }
     return p;

@@ -99,7 +99,8 @@ public:
     //  far outside the sub-domain before LIGGGHTS migrates them
     double skin() const;
 
-    //- Copy this rank's owned particles
+    //- Copy this rank's owned particles (centres mapped into the box
+    //  along periodic directions)
     localParticles particles() const;
 
     //- Mass inserted so far by all LIGGGHTS insertion fixes [kg] (global)

@@ -15,7 +15,15 @@ namespace Foam
 Foam::locateModel::locateModel(const dictionary&, const fvMesh& mesh)
 :
     mesh_(mesh)
-{}
+{
+    // The tetrahedral decomposition that findCell and pointInCell use is
+    // built on first use by a collective exchange over the processor patches:
+    // built lazily, a rank searching for its first particle waited there for
+    // a rank that had none to search (np 2, all particles on one side: the
+    // run hung in its first step). Built here, on every rank at once.
+    mesh.tetBasePtIs();
+    mesh.cellTree();
+}
 
 
 Foam::label Foam::locateModel::octreeSearch(const point& x) const
