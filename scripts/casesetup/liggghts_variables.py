@@ -22,6 +22,11 @@ from casesetup.parameters import CaseParameters, Value
 _XYZ = ("x", "y", "z")
 
 
+# Entries whose value is a word that may be on/off: LIGGGHTS takes the word
+# (`cohesion off`), not the number a switch becomes.
+WORD_SWITCHES = frozenset({"contacts/cohesionModel"})
+
+
 def _lammps_name(name: str) -> str:
     return name.replace("/", "_")
 
@@ -30,6 +35,8 @@ def variable_lines(params: CaseParameters) -> list[str]:
     """The ``variable`` commands for all entries of ``params`` and the derived quantities."""
     lines: list[str] = []
     for name, value in params.flat():
+        if name in WORD_SWITCHES and isinstance(value, bool):
+            value = "on" if value else "off"  # foamlib reads the word off as a switch
         lines.extend(_lines_for(_lammps_name(name), value))
     defined = {line.split()[1] for line in lines}
     derived = derived_variables(params)

@@ -83,6 +83,10 @@ class CaseParameters:
     def word(self, name: str, choices: tuple[str, ...] | None = None) -> str:
         """Return ``name`` as a string, optionally one of ``choices``."""
         value = self.get(name)
+        if isinstance(value, bool) and choices is not None:
+            # foamlib reads the words on/off (yes/no, true/false) as switches
+            switch = "on" if value else "off"
+            value = switch if switch in choices else value
         if not isinstance(value, str):
             raise ParameterError(f"{self.source}: parameter {name} = {value!r} is not a word")
         if choices is not None and value not in choices:
