@@ -545,6 +545,7 @@ def run_cfddemfoam(case: Path, end_time: float) -> dict:
         "particleStepsAll": float((steps * log["nParticles"]).sum()),
         "particleStepsCounting": "sum over CFD steps of nDemSteps x particles (coupling.dat)",
         "solverSplitWall": summary["wallTime"],
+        "solverSplitCpu": summary["cpuTime"],
         **timing,
         "machine": state,
     }
@@ -584,6 +585,13 @@ def parse_dpmfoam_log(text: str) -> dict:
 def _last_courant(log: Path, n: int = 5) -> list[float]:
     found = re.findall(r"Courant Number mean: \S+ max: (\S+)", log.read_text(errors="replace"))
     return [float(c) for c in found[-n:]]
+
+
+def _last_solves(log: Path, field: str, n: int = 4) -> list[str]:
+    pattern = (
+        rf"Solving for {field}, (Initial residual = \S+, Final residual = \S+, No Iterations \d+)"
+    )
+    return re.findall(pattern, log.read_text(errors="replace"))[-n:]
 
 
 def run_dpmfoam(case: Path, timeout: float | None = None) -> dict:
@@ -674,29 +682,40 @@ def main() -> int:
         print(json.dumps(derived, indent=2))
         return 0
 
+    dpm_end = args.dpm_end_time or args.end_time
+    result: dict = {
+        "what": __doc__.splitlines()[0],
+        "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+        "host": platform.node(),
+        "processor": platform.processor() or platform.machine(),
+        "cpus": os.cpu_count(),
+        "meshLevel": args.level,
+        "endTime": args.end_time,
+        "dpmEndTime": dpm_end,
+        "ranks": 1,
+        "nice": NICE,
+        "order": "DPMFoam (with the void fraction, then dilute if that fails), then cfdDemFoam "
+        "per cohesion model; the JSON is rewritten after each run",
+        "versions": versions(),
+        "complete": False,
+    }
+
+    def save() -> None:
+        write_atomic(args.out, json.dumps(result, indent=2) + "\n")
+
     with tempfile.TemporaryDirectory(prefix="dpmbench.") as tmp:
         work = args.work or Path(tmp)
         work.mkdir(parents=True, exist_ok=True)
-        runs = []
-        first = None
-        for model in args.models:
-            case = clone_scene(work / f"cfdDemFoam_{model}", args.level, args.end_time, model)
-            prepare_scene(case)
-            first = first or case
-            print(f"cfdDemFoam ({model}) to t = {args.end_time} s ...", flush=True)
-            runs.append(run_cfddemfoam(case, args.end_time))
-            r = runs[-1]
-            print(
-                f"  {r['wallTime']:.1f} s wall, {r['cfdSteps']} CFD steps, "
-                f"{r['particlesInFluidEnd']} particles in the fluid at the end",
-                flush=True,
-            )
-        assert first is not None
-        dpm_end = args.dpm_end_time or args.end_time
+        # The mesh once, for every run: the first cfdDemFoam clone's
+        first = clone_scene(
+            work / f"cfdDemFoam_{args.models[0]}", args.level, args.end_time, args.models[0]
+        )
+        prepare_scene(first)
         dpm_meshed = clone_scene(work / "cfdDemFoam_dpmsource", args.level, dpm_end, "off")
         shutil.copytree(first / "constant" / "polyMesh", dpm_meshed / "constant" / "polyMesh")
-        # First as cfdDemFoam (particle volume in the air); if that fails, dilute
-        attempts = []
+
+        # DPMFoam first as cfdDemFoam (particle volume in the air); if that fails, dilute
+        attempts: list[dict] = []
         dpm = None
         for void_fraction in (True, False):
             case = work / ("DPMFoam" if void_fraction else "DPMFoam_dilute")
@@ -711,14 +730,20 @@ def main() -> int:
                     "error": str(exc).splitlines()[0][:300],
                     **counts,
                     "lastCourantNumbers": _last_courant(case / "log.DPMFoam"),
+                    "lastPressureSolves": _last_solves(case / "log.DPMFoam", "p"),
                 }
                 attempts.append(failure)
                 print(f"  failed at t = {counts['endTime']:.6g} s: {failure['error']}", flush=True)
                 continue
             dpm["voidFraction"] = derived["voidFraction"]
             break
+        result["dpmfoamSetup"] = derived
+        result["DPMFoamFailedAttempts"] = attempts
         if dpm is None:
+            save()
             raise SystemExit(f"DPMFoam failed with and without the void fraction: {attempts}")
+        result["DPMFoam"] = dpm
+        save()
         print(
             f"  {dpm['wallTime']:.1f} s wall, {dpm['cfdSteps']} CFD steps, "
             f"{dpm['particlesEnd']} parcels at the end, max {dpm['maxSubCycles']} "
@@ -726,31 +751,30 @@ def main() -> int:
             flush=True,
         )
 
-    result = {
-        "what": __doc__.splitlines()[0],
-        "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
-        "host": platform.node(),
-        "processor": platform.processor() or platform.machine(),
-        "cpus": os.cpu_count(),
-        "meshLevel": args.level,
-        "endTime": args.end_time,
-        "dpmEndTime": dpm_end,
-        "ranks": 1,
-        "nice": NICE,
-        "versions": versions(),
-        "dpmfoamSetup": derived,
-        "cfdDemFoam": runs,
-        "DPMFoam": dpm,
-        "DPMFoamFailedAttempts": attempts,
-        "ratios": {r["cohesionModel"]: ratios(dpm, r) for r in runs},
-    }
-    for model, ratio in result["ratios"].items():
-        print(
-            f"DPMFoam / cfdDemFoam ({model}): wall per simulated second "
-            f"{ratio['wallTimePerSimulatedSecond']:.2f}, per particle-step (in fluid) "
-            f"{ratio.get('wallTimePerParticleStepInFluid', float('nan')):.3g}"
-        )
-    write_atomic(args.out, json.dumps(result, indent=2) + "\n")
+        runs: list[dict] = []
+        result["cfdDemFoam"] = runs
+        result["ratios"] = {}
+        for model in args.models:
+            case = work / f"cfdDemFoam_{model}"
+            if case != first:
+                clone_scene(case, args.level, args.end_time, model)
+                prepare_scene(case)
+            print(f"cfdDemFoam ({model}) to t = {args.end_time} s ...", flush=True)
+            r = run_cfddemfoam(case, args.end_time)
+            runs.append(r)
+            ratio = ratios(dpm, r)
+            result["ratios"][model] = ratio
+            save()
+            print(
+                f"  {r['wallTime']:.1f} s wall, {r['cfdSteps']} CFD steps, "
+                f"{r['particlesInFluidEnd']} particles in the fluid at the end; DPMFoam / "
+                f"cfdDemFoam wall per simulated second {ratio['wallTimePerSimulatedSecond']:.2f}, "
+                f"per particle-step (in fluid) "
+                f"{ratio.get('wallTimePerParticleStepInFluid', float('nan')):.3g}",
+                flush=True,
+            )
+    result["complete"] = True
+    save()
     print(f"wrote {args.out}")
     return 0
 
