@@ -17,7 +17,11 @@ the other, at the same nice level:
   pressure-gradient force (as ``cfdDem/forces``), ``pairCollision`` with
   ``pairSpringSliderDashpot``/``wallSpringSliderDashpot`` (Hertz, E = 2 G (1 + nu) of
   particles and steel, damping for the case's restitution, ``timestepGuard/stepsPerContact``
-  sub-steps per contact), alpha_c >= ``cfdDem/minVoidFraction``.
+  sub-steps per contact), alpha_c >= ``cfdDem/minVoidFraction``; gravity off (DPMFoam's
+  air would carry it against the open boundary). DPMFoam deposits each particle's volume
+  in the cell of its centre, unsmoothed; if that run fails (on the quick mesh the inlet
+  cells are smaller than the larger particles), it is recorded and DPMFoam runs again
+  with alpha_c = 1 (dilute: momentum coupling only).
 
 Measured per run: wall and CPU seconds of the solver process (``time.monotonic`` and
 the children's rusage), CFD steps, particle counts, and particle-steps:
@@ -34,7 +38,7 @@ Writes ``--out`` (JSON, atomically) with the ratios DPMFoam / cfdDemFoam of the 
 after each run, the busiest processes, and the versions. Timings are never asserted.
 
 Usage (through ``source scripts/env.sh``):
-    python scripts/benchmark_dpmfoam.py [--level quick] [--end-time 0.05] [--models off paste]
+    python scripts/benchmark_dpmfoam.py [--level quick] [--end-time 0.1] [--models off paste]
     python scripts/benchmark_dpmfoam.py --write-case DIR   # only mesh + write the DPMFoam case
 """
 
@@ -160,7 +164,9 @@ def _injection(
         }}"""
 
 
-def write_dpmfoam_case(meshed: Path, case: Path, void_fraction: bool = True) -> dict:
+def write_dpmfoam_case(
+    meshed: Path, case: Path, void_fraction: bool = True, cloud: bool = True
+) -> dict:
     """Write a DPMFoam case of the scene of ``meshed`` (a meshed cfdDemFoam clone) to ``case``.
 
     ``void_fraction`` False keeps the air's volume fraction at 1 (``alphaMax 0``, so
@@ -169,6 +175,9 @@ def write_dpmfoam_case(meshed: Path, case: Path, void_fraction: bool = True) -> 
     deposits each particle's volume in the one cell that holds its centre; on meshes
     whose cells are not much larger than the particles, a particle entering a cell
     jumps alpha_c by up to 1 - minVoidFraction in one step and the pressure solve fails.
+
+    ``cloud`` False deactivates the cloud (``solution/active false``): the air alone, for
+    the CFD share of DPMFoam's cost.
 
     Returns the derived numbers (insertion velocity, particle rates, Young's moduli,
     damping coefficients) for the benchmark record.
@@ -237,7 +246,7 @@ def write_dpmfoam_case(meshed: Path, case: Path, void_fraction: bool = True) -> 
         f"""
 solution
 {{
-    active          true;
+    active          {"true" if cloud else "false"};
     coupled         true;
     transient       yes;
     cellValueSourceCorrection off;
@@ -450,6 +459,7 @@ divSchemes
         "stepsPerContact": steps_per_contact,
         "pressureGradient": pressure_gradient,
         "voidFraction": "cell (alpha_c >= cfdDem/minVoidFraction)" if void_fraction else "none",
+        "cloud": cloud,
     }
 
 
@@ -559,13 +569,13 @@ def parse_dpmfoam_log(text: str) -> dict:
     blocks = _TIME.split(text)[1:]  # name, body, name, body, ...
     times, subcycles, parcels = [], [], []
     for name, body in zip(blocks[0::2], blocks[1::2], strict=True):
-        m = re.search(r"Current number of parcels\s*=\s*(\d+)", body)
-        if m is None:
+        if "ExecutionTime" not in body:
             continue  # a step cut off by the end of the log
+        m = re.search(r"Current number of parcels\s*=\s*(\d+)", body)  # none: no cloud
         s = re.search(r"(\d+) move-collide subCycles", body)
         times.append(float(name))
         subcycles.append(int(s.group(1)) if s else 1)
-        parcels.append(int(m.group(1)))
+        parcels.append(int(m.group(1)) if m else 0)
     added = 0
     if blocks:
         added = sum(int(a) for a in re.findall(r"parcels added\s*=\s*(\d+)", blocks[-1]))
@@ -645,10 +655,36 @@ def ratios(dpm: dict, ours: dict) -> dict:
     return out
 
 
+def particle_side(dpm: dict, air: dict, runs: list[dict]) -> dict:
+    """CPU seconds of the particle side: DPMFoam less its air alone; cfdDemFoam's split.
+
+    DPMFoam's particle side is its run's CPU time less that of the same run with the
+    cloud inactive (the air alone, same steps to within a few per cent); cfdDemFoam's is
+    DEM + locate + void fraction + drag + smoothing + communication of its own split.
+    """
+    exchange = ("DEM", "locate", "voidFraction", "drag", "smoothing", "communication")
+    dpm_particles = dpm["cpuTime"] * 1.0 - air["cpuTime"] * dpm["cfdSteps"] / max(
+        air["cfdSteps"], 1
+    )
+    out: dict = {
+        "DPMFoamCpu": dpm_particles,
+        "DPMFoamAirCpuPerStep": air["cpuTime"] / max(air["cfdSteps"], 1),
+    }
+    for r in runs:
+        ours = sum(r["solverSplitCpu"][k] for k in exchange)
+        out[r["cohesionModel"]] = {
+            "cfdDemFoamCpu": ours,
+            "ratioPerSimulatedSecond": (dpm_particles / dpm["endTime"]) / (ours / r["endTime"]),
+            "ratioPerParticleStepInFluid": (dpm_particles / dpm["particleSteps"])
+            / (ours / r["particleStepsInFluid"]),
+        }
+    return out
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--level", default="quick", help="mesh/level of both runs")
-    parser.add_argument("--end-time", type=float, default=0.05, help="simulated time [s]")
+    parser.add_argument("--end-time", type=float, default=0.1, help="simulated time [s]")
     parser.add_argument(
         "--dpm-end-time",
         type=float,
@@ -663,6 +699,12 @@ def main() -> int:
         type=float,
         default=3600,
         help="wall seconds before a DPMFoam run is given up",
+    )
+    parser.add_argument(
+        "--no-air-only",
+        dest="air_only",
+        action="store_false",
+        help="skip the DPMFoam run of the air alone (its CFD share)",
     )
     parser.add_argument("--work", type=Path, default=None, help="keep the cases here")
     parser.add_argument(
@@ -773,6 +815,17 @@ def main() -> int:
                 f"{ratio.get('wallTimePerParticleStepInFluid', float('nan')):.3g}",
                 flush=True,
             )
+        # The air alone in DPMFoam (cloud inactive): its CFD share, so that the particle
+        # sides compare too (cfdDemFoam's split is in its summary)
+        if args.air_only:
+            case = work / "DPMFoam_airOnly"
+            write_dpmfoam_case(dpm_meshed, case, void_fraction=False, cloud=False)
+            print(f"DPMFoam (air alone) to t = {dpm_end} s ...", flush=True)
+            air = run_dpmfoam(case, timeout=args.dpm_timeout)
+            result["DPMFoamAirOnly"] = air
+            result["particleSide"] = particle_side(dpm, air, runs)
+            save()
+            print(f"  {air['wallTime']:.1f} s wall, {air['cfdSteps']} CFD steps", flush=True)
     result["complete"] = True
     save()
     print(f"wrote {args.out}")
