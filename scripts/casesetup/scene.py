@@ -5,7 +5,8 @@ the plane x = 0 and its inlet the plane x = -(L1 + L2 + L3) (`NozzleGeometry`); 
 sprayed wall is the plane x = L_w (``geometry/wallDistance``), its normal pointing back
 into the domain (-x). "Within d of the wall" is `Scene.near_wall`: x >= L_w - d, for
 the report's near-wall zone d_w and for the DEM's bonding zone alike. The DEM styles
-get the same plane and zone from the generated LIGGGHTS variables.
+get the same plane and zone from the generated LIGGGHTS variables (``geometry_wallDistance``,
+``bonds_bondingZone``).
 """
 
 from __future__ import annotations
@@ -20,9 +21,6 @@ from casesetup.parameters import CaseParameters
 
 JET_AXIS = (1.0, 0.0, 0.0)
 EXIT_X = 0.0  # [m] the nozzle exit plane
-# Distances from the wall where rebound speeds are taken (SPEC section 6, seed 001
-# Fig. 11); liggghts_inputs/*/output.lmp writes the same planes into the event file.
-REBOUND_PLANES = (0.1, 0.2)
 
 
 @dataclass(frozen=True)
@@ -35,13 +33,14 @@ class Scene:
         The nozzle's inner profile (and wall thickness, 0 for a case without the body).
     wall_distance : float
         L_w: the sprayed wall is the plane x = L_w.
-    rebound_planes : tuple of float
-        Distances from the wall at which rebound speeds are read.
+
+    The rebound planes (distances from the wall where rebound speeds are taken) are not
+    here: the DEM's event fix has them (``liggghts_inputs/*/output.lmp``) and writes them
+    into the event file's header, which the post-processing reads: one table.
     """
 
     nozzle: NozzleGeometry
     wall_distance: float
-    rebound_planes: tuple[float, ...] = REBOUND_PLANES
 
     @property
     def jet_axis(self) -> tuple[float, float, float]:
