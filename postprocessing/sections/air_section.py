@@ -67,10 +67,9 @@ def air_section(run: RunData, out: Path) -> Section:
     )
     write_csv(out / "air_exit_profile.csv", [f"{k}" for k in profile], *profile.values())
     section.tables += ["air_centreline.csv", "air_exit_profile.csv"]
-    params = run.parameters
-    wall = None
-    if params is not None and data.get("scene") == "full" and params.has("geometry/wallDistance"):
-        wall = params.scalar("geometry/wallDistance", gt=0)
+    # the scene air_metrics read: its sprayed wall (None for the free jet)
+    scene = air.air_scene(run.parameters).wall if run.parameters is not None else None
+    wall = scene.wall_distance if scene is not None else None
     figures.centreline(
         centreline["x"],
         centreline["speed"],
