@@ -194,6 +194,36 @@ def read_event_file(path: Path) -> tuple[dict, np.ndarray]:
     return header, records
 
 
+def without_repeated_open_records(records: np.ndarray) -> np.ndarray:
+    """The records with each contact once: its closed record, else its last open one.
+
+    A contact is (kind, idI, idJ, onset time). Writers before 2026-12-18 left the tail of
+    open contacts (flags bit 0) of every LIGGGHTS run in the file; a coupled run runs
+    LIGGGHTS once per coupling step, so a resting contact appeared once per step (up to
+    300 copies in 0.2 s of the quick scene) and inflated the counts. Of the copies of a
+    contact the closed record, or else the open one with the longest duration (value3),
+    is kept; records without the open flag are all kept.
+    """
+    is_open = (records["flags"] & 1) != 0
+    if not is_open.any():
+        return records
+    order = np.lexsort(
+        (
+            -records["value3"],
+            is_open,
+            records["time"],
+            records["idJ"],
+            records["idI"],
+            records["kind"],
+        )
+    )
+    key = records[["kind", "idI", "idJ", "time"]][order]
+    first = np.ones(len(order), dtype=bool)
+    first[1:] = key[1:] != key[:-1]
+    keep = ~is_open[order] | first
+    return records[np.sort(order[keep])]
+
+
 def read_events(
     paths: Sequence[Path], progress: bool = True, end_time: float | None = None
 ) -> EventStream:
@@ -246,7 +276,7 @@ def read_events(
     kinds = {str(n): int(k) for k, n in headers[0]["kinds"].items()}
     for path, records in zip(paths, parts, strict=True):
         check_plausible(path, records, kinds, end_time)
-    records = np.concatenate(parts)
+    records = without_repeated_open_records(np.concatenate(parts))
     records = records[np.argsort(records["time"], kind="stable")]
     return EventStream(
         records=records,

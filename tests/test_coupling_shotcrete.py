@@ -5,7 +5,8 @@ the first packets of aggregate enter the nozzle and are accelerated by the air. 
 
 - the run ends cleanly and closes its outputs (no `.part` file left), the particle
   snapshots are readable by pyvista with the documented arrays, the event stream of every
-  rank is complete;
+  rank is complete, and holds every contact once (LIGGGHTS runs once per coupling step;
+  the open contacts each run leaves as the file's tail are removed by the next one);
 - momentum bookkeeping: at every coupling step the drag summed over the particles equals
   the volume integral of the air's drag source to round-off (relative 1e-12);
 - mass bookkeeping of the DEM: inserted = in the domain + left, every output step
@@ -32,6 +33,7 @@ from conftest import CASES, copy_case, run, set_parameters
 from support import html_references, run_cli
 
 from postprocessing.coupling_log import read_coupling_log
+from postprocessing.events import read_event_file
 
 END_TIME = 0.005  # [s]
 
@@ -64,6 +66,11 @@ def test_run_ends_cleanly_with_complete_outputs(runs, mode: str) -> None:
     assert summary["nRanks"] == (2 if mode == "parallel" else 1)
     events = sorted((case / "DEM" / "post" / "events").glob("events.*.bin"))
     assert len(events) == summary["nRanks"]
+    for path in events:
+        _, records = read_event_file(path)
+        contact = records[records["kind"] <= 3]
+        keys = contact[["kind", "idI", "idJ", "time"]]
+        assert len(contact) > 0 and len(np.unique(keys)) == len(keys), f"{path}: repeated contacts"
 
     snapshots = sorted((case / "DEM" / "post").glob("particles_*.vtk"))
     assert len(snapshots) >= 2

@@ -114,3 +114,64 @@ def test_no_particle_collisions_near_the_wall_gives_no_ratio(tmp_path) -> None:
     m = collision_metrics(events, SCENE, 0.1, np.array([0.0, 1.0]))
     assert m.wall_to_particle_ratio is None
     assert m.peak_force["particleParticle"].count == 0
+
+
+def test_repeated_open_records_of_one_contact_count_once(tmp_path) -> None:
+    """Streams written before the tail fix repeat an open contact once per coupling step.
+
+    One resting wall contact written open 5 times (growing duration), one pair contact
+    written open 3 times and then closed, one contact open once: 3 contacts, the closed
+    record and the longest open durations kept (postprocessing.events docstring).
+    """
+    rows = [
+        {
+            "kind": "particleSprayedWall",
+            "idI": 1,
+            "time": 0.1,
+            "x": 1.19,
+            "flags": 1,
+            "value3": 1e-4 * (k + 1),
+        }
+        for k in range(5)
+    ]
+    rows += [
+        {
+            "kind": "particleParticle",
+            "idI": 2,
+            "idJ": 3,
+            "time": 0.12,
+            "x": 1.15,
+            "flags": 1,
+            "value3": 1e-4 * (k + 1),
+        }
+        for k in range(3)
+    ]
+    rows.append(
+        {
+            "kind": "particleParticle",
+            "idI": 2,
+            "idJ": 3,
+            "time": 0.12,
+            "x": 1.15,
+            "flags": 0,
+            "value3": 5e-4,
+        }
+    )
+    rows.append(
+        {
+            "kind": "particleParticle",
+            "idI": 4,
+            "idJ": 5,
+            "time": 0.13,
+            "x": 1.15,
+            "flags": 1,
+            "value3": 2e-4,
+        }
+    )
+    events = read_events(find_event_files(write_events(tmp_path / "events", rows).parent))
+    records = events.records
+    assert len(records) == 3
+    wall = records[records["kind"] == EVENT_KINDS["particleSprayedWall"]]
+    assert wall["value3"].tolist() == pytest.approx([5e-4])
+    pair = records[(records["idI"] == 2)]
+    assert pair["flags"].tolist() == [0] and pair["value3"].tolist() == pytest.approx([5e-4])

@@ -51,7 +51,7 @@ bool makeDirectories(const std::string &path)
 /* ---------------------------------------------------------------------- */
 
 EventFile::EventFile(LAMMPS *lmp, const std::string &path) :
-    Pointers(lmp), path_(path), file_(NULL), committed_(0)
+    Pointers(lmp), path_(path), file_(NULL), committed_(0), tailPending_(false)
 {
 }
 
@@ -122,6 +122,7 @@ void EventFile::append(const Record &rec)
 void EventFile::flush()
 {
     if (!file_) return;
+    if (tailPending_) dropTail();
     if (!buffer_.empty()) fwrite(&buffer_[0], 1, buffer_.size(), file_);
     buffer_.clear();
     fflush(file_);
@@ -135,9 +136,13 @@ void EventFile::flushIfFull()
 
 void EventFile::flushTail()
 {
-    const long committed = committed_;
     flush();
+    const long committed = committed_;
+    if (!buffer_.empty()) fwrite(&buffer_[0], 1, buffer_.size(), file_);
+    buffer_.clear();
+    fflush(file_);
     committed_ = committed;
+    tailPending_ = true;
 }
 
 void EventFile::dropTail()
@@ -147,12 +152,13 @@ void EventFile::dropTail()
     if (ftruncate(fileno(file_), committed_) != 0)
         error->one(FLERR, "fix collision/events: cannot truncate the event file");
     fseek(file_, committed_, SEEK_SET);
+    tailPending_ = false;
 }
 
 void EventFile::finish(bool complete)
 {
     if (!file_) return;
-    flush();
+    if (!buffer_.empty()) flush();  // an empty buffer keeps the tail of the last run
     fclose(file_);
     file_ = NULL;
     if (!complete) return;

@@ -9,7 +9,10 @@
     Records are buffered and written by flush(); the size of the file after
     a flush is its committed size. Records appended after that and flushed
     by flushTail() (the contacts still open at the end of a run) are a tail
-    that the next run removes again (dropTail()); a run read from a restart
+    that the next flush removes first (dropTail()): a coupled solver runs
+    LIGGGHTS once per coupling step with "pre no", which skips the set-up
+    hooks, so the tail cannot wait for the next run's set-up to be removed
+    (it used to pile up, one copy per coupling step); a run read from a restart
     file continues the file at the committed size of its checkpoint
     (resume()).
 
@@ -57,6 +60,7 @@ class EventFile : protected Pointers {
   std::string path_;
   FILE *file_;
   long committed_;
+  bool tailPending_;  // a tail was written after committed_
   std::vector<unsigned char> buffer_;
 
   std::string partPath() const { return path_ + ".part"; }
