@@ -166,6 +166,16 @@ def _is_time(name: str) -> bool:
     return True
 
 
+def _start_over(level_dir: Path, command: list[str]) -> None:
+    """Remove a level's results before it is run again: its ``Allclean`` (which also
+    removes the study's log of the earlier run), else ``Allrun -fresh`` does it."""
+    clean = level_dir / "Allclean"
+    if clean.is_file():
+        subprocess.run([str(clean)], cwd=level_dir, check=True, capture_output=True)
+    elif Path(command[0]).name == "Allrun":
+        command.append("-fresh")
+
+
 def run_level(
     study_dir: str | Path,
     name: str,
@@ -181,8 +191,8 @@ def run_level(
     name : str
         The level.
     rerun : bool, default: False
-        Run again a level that has a ``level.json``, from the start (``Allrun -fresh``:
-        the Allrun would otherwise refuse results made from other inputs, or skip them).
+        Run again a level that has a ``level.json``, from the start (`_start_over`: the
+        Allrun would otherwise refuse results made from other inputs, or skip them).
     nice : int, default: 0
         Niceness of the run (``nice -n``).
     report : bool, default: True
@@ -203,8 +213,8 @@ def run_level(
     if done is not None and not rerun and done.get("status") != "running":
         return LevelResult(name, done["status"], done)
     command = list(study.commands[name])
-    if done is not None and rerun and Path(command[0]).name == "Allrun":
-        command.append("-fresh")
+    if done is not None and rerun:
+        _start_over(level_dir, command)
     prefix = ["nice", "-n", str(nice)] if nice else []
     data: dict[str, Any] = {
         "name": name,
@@ -241,7 +251,9 @@ def run_level(
     data["ended"] = datetime.now(UTC).isoformat(timespec="seconds")
     if proc.returncode != 0:
         step, message = _failed_step(level_dir)
-        output = log_path.read_text(errors="replace")[offset:].splitlines()
+        # an Allrun -fresh removes log.* (this log too) as it starts
+        text = log_path.read_text(errors="replace") if log_path.exists() else ""
+        output = text[offset if len(text) >= offset else 0 :].splitlines()
         errors = [line for line in output if line.startswith("error:")]
         if step is None and proc.returncode == EXIT_REFUSED and errors:
             step, message = "check", "\n".join(errors)
