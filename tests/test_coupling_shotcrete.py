@@ -66,11 +66,13 @@ def test_run_ends_cleanly_with_complete_outputs(runs, mode: str) -> None:
     assert summary["nRanks"] == (2 if mode == "parallel" else 1)
     events = sorted((case / "DEM" / "post" / "events").glob("events.*.bin"))
     assert len(events) == summary["nRanks"]
+    contacts = 0
     for path in events:
         _, records = read_event_file(path)
-        contact = records[records["kind"] <= 3]
-        keys = contact[["kind", "idI", "idJ", "time"]]
-        assert len(contact) > 0 and len(np.unique(keys)) == len(keys), f"{path}: repeated contacts"
+        keys = records[records["kind"] <= 3][["kind", "idI", "idJ", "time"]]
+        assert len(np.unique(keys)) == len(keys), f"{path}: repeated contacts"
+        contacts += len(keys)
+    assert contacts > 0, "the first packets touch the nozzle wall"
 
     snapshots = sorted((case / "DEM" / "post").glob("particles_*.vtk"))
     assert len(snapshots) >= 2

@@ -136,7 +136,8 @@ void EventFile::flushIfFull()
 
 void EventFile::flushTail()
 {
-    flush();
+    // the buffer holds the open contacts only (the caller flushed the ended ones)
+    if (tailPending_) dropTail();
     const long committed = committed_;
     if (!buffer_.empty()) fwrite(&buffer_[0], 1, buffer_.size(), file_);
     buffer_.clear();

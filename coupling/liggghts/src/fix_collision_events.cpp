@@ -269,7 +269,7 @@ void FixCollisionEvents::end_of_step()
 
 /* ----------------------------------------------------------------------
    end of a run: write ended contacts for good, open ones as a tail (flags
-   bit 0) that the next run, if any, removes again
+   bit 0) that the next flush removes again
 ------------------------------------------------------------------------- */
 
 void FixCollisionEvents::post_run()
@@ -278,8 +278,15 @@ void FixCollisionEvents::post_run()
     closeEndedPairsInList(now, false);
     closeEndedWallContacts(now, false, false);
     file_->flush();
-    closeEndedPairsInList(now + 1.0, true);
-    closeEndedWallContacts(now + 1.0, false, true);
+    writeOpenTail();
+}
+
+// the contacts open now, as the file's tail (they stay tracked)
+void FixCollisionEvents::writeOpenTail()
+{
+    const double next = double(update->ntimestep) + 1.0;
+    closeEndedPairsInList(next, true);
+    closeEndedWallContacts(next, false, true);
     file_->flushTail();
 }
 
@@ -289,8 +296,12 @@ void FixCollisionEvents::post_run()
 
 void FixCollisionEvents::write_restart(FILE *fp)
 {
-    file_->flush();  // contacts closed by write_restart's set-up are part of the checkpoint
+    // contacts closed by write_restart's set-up are part of the checkpoint; the flush
+    // removes the tail, which is written again after the committed size is taken (a
+    // run that ends at this checkpoint keeps its open contacts)
+    file_->flush();
     const double mine = double(file_->committed());
+    writeOpenTail();
     std::vector<double> list(1 + comm->nprocs);
     list[0] = comm->nprocs;
     MPI_Gather(const_cast<double *>(&mine), 1, MPI_DOUBLE, &list[1], 1, MPI_DOUBLE, 0, world);

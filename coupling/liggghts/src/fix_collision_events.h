@@ -165,6 +165,7 @@ class FixCollisionEvents : public Fix {
   void bondBroken(int i, int j, const double *point, double sigma, double tau, double age);
 
  private:
+  void writeOpenTail();
   typedef EventFile::Record Record;
 
   // the fix (fix_collision_events.cpp)
