@@ -8,8 +8,9 @@ Cases, each a clone of the coupled case with a few parameters changed:
   materials (``cfdDem/deltaT``, ``maxDeltaT`` kept whole multiples of it);
 - ``smallParticles``: ``particles/diameters``, ``particles/contactRadiusOffset`` and the
   paste film (``paste/roughness``, ``paste/filmRange``) / 10 (relaxation time ~100x
-  shorter), ``particles/massRate`` / 1000 (the same number of particles per second), at
-  the case's DEM step;
+  shorter), ``particles/massRate`` / 1000 (the same number of particles per second) and
+  ``particles/maxInletSolidFraction`` / 1000 (the same insertion speed: it is the mass
+  rate over the inlet's solid fraction), at the case's DEM step;
 - ``smallParticlesGuardStep``: the same at the guard's proposed step;
 - ``denseInlet``: ``particles/massRate`` x 3 (the insertion raises its speed to keep the
   solid fraction at ``particles/maxInletSolidFraction``);
@@ -125,6 +126,8 @@ def suite_levels(params: CaseParameters, end_time: float | None = None) -> list[
         "particles/diameters": [float(f"{d / 10:.6g}") for d in diameters],
         "particles/contactRadiusOffset": float(f"{offset / 10:.6g}"),
         "particles/massRate": rate / 1000,
+        # the insertion speed is m / (rho A phi_max): phi_max / 1000 keeps it
+        "particles/maxInletSolidFraction": params.scalar("particles/maxInletSolidFraction") / 1000,
         **film,
     }
     shared = {} if end_time is None else end_time_parameters(params, end_time)
