@@ -73,12 +73,13 @@ def _insertion(params: CaseParameters) -> dict[str, float]:
 # LIGGGHTS bins the box for its neighbour lists and its atom sorting in bins of half
 # the neighbour cutoff; for particles 10x smaller than the aggregate in the shotcrete
 # box that is ~2e9 bins, above LIGGGHTS's limits ("Too many neighbor bins", "Too many
-# atom sorting bins"). The bins are widened to at most this many.
+# atom sorting bins"). Such a box gets wider bins, at most this many; any other keeps
+# LIGGGHTS's own (and so its results bit for bit).
 MAX_BINS = 1e7
 
 
-def _bin_size(params: CaseParameters, box: dict[str, float]) -> float:
-    """LIGGGHTS's own bin (half the cutoff), widened to at most MAX_BINS over the box."""
+def _bins(params: CaseParameters, box: dict[str, float]) -> dict[str, float]:
+    """``demDomain_widenBins`` (1 or 0) and ``demDomain_binSize`` [m] for domain.lmp."""
     diameters = [float(d) for d in params.get("particles/diameters")]
     coat = (
         params.scalar("particles/contactRadiusOffset")
@@ -87,7 +88,11 @@ def _bin_size(params: CaseParameters, box: dict[str, float]) -> float:
     )
     cutoff = max(diameters) + 2 * coat + 0.5 * min(diameters)  # + skin (domain.lmp)
     volume = math.prod(box[f"demDomain_{a}hi"] - box[f"demDomain_{a}lo"] for a in "xyz")
-    return max(0.5 * cutoff, (volume / MAX_BINS) ** (1 / 3))
+    widest = (volume / MAX_BINS) ** (1 / 3)
+    return {
+        "demDomain_widenBins": float(widest > 0.5 * cutoff),
+        "demDomain_binSize": max(0.5 * cutoff, widest),
+    }
 
 
 COHESION_MODELS = ("paste", "bond", "off")
@@ -118,7 +123,7 @@ def derived_variables(params: CaseParameters) -> dict[str, float]:
     if params.has("particles/diameters") and all(
         f"demDomain_{a}{end}" in out for a in "xyz" for end in ("lo", "hi")
     ):
-        out["demDomain_binSize"] = _bin_size(params, out)
+        out.update(_bins(params, out))
     if params.has("timestepGuard"):
         check = timestep_limits(params)
         out["timestepGuard_safeStep"] = check.safe_step
