@@ -118,9 +118,7 @@ def ladder_levels(
         shared.update(end_time_parameters(params, end_time))
     factors = params.get("mesh/levelFactors")
     base_mesh = params.word("mesh/level", tuple(factors))
-    write_interval = shared.get("run/writeInterval")
-    if write_interval is None and params.has("run/writeInterval"):
-        write_interval = params.scalar("run/writeInterval", gt=0)
+    write_interval = shared.get("run/writeInterval")  # None: the case's own
     guard = timestep_limits(params).proposed_step
     guard_step = _round_down(guard)
     half_step = _round_down(guard / 2)

@@ -166,14 +166,13 @@ def _is_time(name: str) -> bool:
     return True
 
 
-def _start_over(level_dir: Path, command: list[str]) -> None:
-    """Remove a level's results before it is run again: its ``Allclean`` (which also
-    removes the study's log of the earlier run), else ``Allrun -fresh`` does it."""
+def _start_over(level_dir: Path) -> None:
+    """Remove a level's results before it is run again, with the case's own ``Allclean``
+    (it removes the study's log of the earlier run too; ``Allrun -fresh`` would remove it
+    while the run writes to it). A case without one is run again over its results."""
     clean = level_dir / "Allclean"
     if clean.is_file():
         subprocess.run([str(clean)], cwd=level_dir, check=True, capture_output=True)
-    elif Path(command[0]).name == "Allrun":
-        command.append("-fresh")
 
 
 def run_level(
@@ -212,9 +211,9 @@ def run_level(
     done = read_level_result(level_dir)
     if done is not None and not rerun and done.get("status") != "running":
         return LevelResult(name, done["status"], done)
-    command = list(study.commands[name])
+    command = study.commands[name]
     if done is not None and rerun:
-        _start_over(level_dir, command)
+        _start_over(level_dir)
     prefix = ["nice", "-n", str(nice)] if nice else []
     data: dict[str, Any] = {
         "name": name,
@@ -251,9 +250,7 @@ def run_level(
     data["ended"] = datetime.now(UTC).isoformat(timespec="seconds")
     if proc.returncode != 0:
         step, message = _failed_step(level_dir)
-        # an Allrun -fresh removes log.* (this log too) as it starts
-        text = log_path.read_text(errors="replace") if log_path.exists() else ""
-        output = text[offset if len(text) >= offset else 0 :].splitlines()
+        output = log_path.read_text(errors="replace")[offset:].splitlines()
         errors = [line for line in output if line.startswith("error:")]
         if step is None and proc.returncode == EXIT_REFUSED and errors:
             step, message = "check", "\n".join(errors)
