@@ -104,6 +104,10 @@ TABLE = [
     Bad("insertion seed not a prime", "shotcrete",
         r"particles/insertionSeed = 86028120 must be a prime number \(LIGGGHTS",
         {"particles/insertionSeed": 86028120}),
+    Bad("insertion seed equal to a particle template's", "shotcrete",
+        r"particles/insertionSeed = 15485863 must be different from the seeds of the particle "
+        r"templates and size distribution \(15485863, 15485867, 32452843",
+        {"particles/insertionSeed": 15485863}),
     Bad("insertion seed below 10000", "demSpray", r"particles/insertionSeed = 9973 must be > 10000",
         {"particles/insertionSeed": 9973}),
     Bad("negative bond strength", "shotcrete", r"bonds/normalStrength = -1 must be > 0",

@@ -548,9 +548,19 @@ def _check_guard(params: CaseParameters, report: CheckReport) -> None:
 
 def _check_spray(params: CaseParameters, report: CheckReport) -> None:
     """The nozzle, the insertion and the mesh of a spray scene (coupled or DEM-only)."""
-    from casesetup.insertion import insertion_plan
+    from casesetup.insertion import PARTICLES_INPUT, insertion_plan, template_seeds
     from casesetup.mesh_spec import read_spec
 
+    seed = params.get("particles/insertionSeed")
+    taken = template_seeds()
+    if seed in taken:
+        raise _refuse(
+            params,
+            "particles/insertionSeed",
+            seed,
+            f"different from the seeds of the particle templates and size distribution "
+            f"({', '.join(map(str, taken))}, {PARTICLES_INPUT}): LIGGGHTS needs distinct seeds",
+        )
     spec = read_spec(params)
     plan = insertion_plan(params)
     _check_impact_speed(params, plan.velocity)

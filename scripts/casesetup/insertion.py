@@ -23,7 +23,10 @@ through the narrowest nozzle section, mass fractions that do not sum to 1, or a
 
 from __future__ import annotations
 
+import os
+import re
 from dataclasses import dataclass
+from pathlib import Path
 
 from casesetup import contact_theory as ct
 from casesetup.errors import ParameterError
@@ -39,6 +42,26 @@ RANDOM_CLOSE_PACKING = 0.64
 EXTRUDE_DIAMETERS = 4.0
 
 N_SIZES = 5  # templates in liggghts_inputs/shotcrete/particles.lmp
+
+# The DEM input that fixes the seeds of the particle templates and size distribution.
+PARTICLES_INPUT = "liggghts_inputs/shotcrete/particles.lmp"
+_SEEDED_FIX = re.compile(
+    r"^fix\s+\S+\s+\S+\s+particle(?:template/sphere|distribution/\S+)\s+(\d+)", re.M
+)
+
+
+def template_seeds(root: str | Path | None = None) -> tuple[int, ...]:
+    """The random seeds of the particle templates and the size distribution.
+
+    LIGGGHTS refuses an insertion whose seed equals one of them, after the mesh and the
+    air are set up; reading them here lets the check refuse it first. ``root`` is the
+    repository (default ``$SHOTCRETE_ROOT``); empty when it or the input is not there.
+    """
+    base = root if root is not None else os.environ.get("SHOTCRETE_ROOT")
+    path = Path(base) / PARTICLES_INPUT if base else None
+    if path is None or not path.is_file():
+        return ()
+    return tuple(int(seed) for seed in _SEEDED_FIX.findall(path.read_text()))
 
 
 @dataclass(frozen=True)
