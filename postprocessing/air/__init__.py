@@ -12,7 +12,9 @@ One module per job:
 - `scene`: the geometry and air properties, and the check of the air/cfd parameters;
 - `fields`: reading a run (written times, fields, probes);
 - `flows`: patch mass flows, fluid fraction on the patches, the air supply;
-- `metrics`: :class:`AirMetrics` and `air_metrics`;
+- `metrics`: :class:`AirMetrics` and `air_metrics` (one written time);
+- `history`: :class:`AirWindowMeans` and `air_window_means` (the probes and axis lines
+  of a transient run averaged over the analysis window);
 - `output`: the CSV/JSON files and the summary; `__main__`: the command line
   (``python -m postprocessing.air check|metrics|supply CASE``).
 """
@@ -27,6 +29,7 @@ from postprocessing.air.flows import (
     patch_names,
     write_air_supply,
 )
+from postprocessing.air.history import AirWindowMeans, air_window_means
 from postprocessing.air.metrics import EXIT_OFFSET, NEAR_WALL_DISTANCE, AirMetrics, air_metrics
 from postprocessing.air.output import OUTPUT_DIR, csv_text, summary, write_air_metrics
 from postprocessing.air.scene import AirScene, air_scene, check_parameters
@@ -38,10 +41,12 @@ __all__ = [
     "SUPPLY_FILE",
     "AirMetrics",
     "AirScene",
+    "AirWindowMeans",
     "FoamFields",
     "PatchFlow",
     "air_metrics",
     "air_scene",
+    "air_window_means",
     "check_parameters",
     "csv_text",
     "open_fields",

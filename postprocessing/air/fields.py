@@ -168,10 +168,12 @@ def probe_history(case_dir: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndar
     Returns
     -------
     times : (T,) array
+        Increasing. A restart from t_r writes a new file ``<t_r>/U``; what earlier files
+        recorded after t_r was superseded by it and is left out.
     locations : (P, 3) array
         The probe points.
     velocity : (T, P, 3) array
-        U at each probe and time; restarts append, so times may repeat.
+        U at each probe and time.
 
     Raises
     ------
@@ -187,6 +189,10 @@ def probe_history(case_dir: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndar
     times: list[float] = []
     rows: list[list[float]] = []
     for path in files:
+        start = float(path.parent.name)
+        kept = [i for i, t in enumerate(times) if t <= start]
+        times = [times[i] for i in kept]
+        rows = [rows[i] for i in kept]
         for line in path.read_text().splitlines():
             numbers = [float(v) for v in _NUMBER.findall(line)]
             if line.startswith("# Probe") and path == files[0]:

@@ -9,7 +9,7 @@ from typing import Any
 from casesetup import ParameterError
 
 from postprocessing import figures, renders
-from postprocessing.errors import RunDirectoryError
+from postprocessing.errors import CorruptInputError, MissingInputError, RunDirectoryError
 from postprocessing.rundata import RunData
 from postprocessing.sections.common import (
     Row,
@@ -20,6 +20,9 @@ from postprocessing.sections.common import (
     paper_text,
     write_csv,
 )
+
+# Axis stations [m] of the window means in metrics.json (the ladder's centreline metrics).
+WINDOW_STATIONS = (0.4, 0.8)
 
 # AirMetrics fields shown with a paper value beside them (SPEC section 6).
 _PAPER_KEYS = {
@@ -82,6 +85,8 @@ def air_section(run: RunData, out: Path) -> Section:
         ("air_centreline.png", "Air speed and static pressure on the axis"),
         ("air_exit_profile.png", "Air speed across the nozzle exit"),
     ]
+    if _transient(run):
+        _window_means(run, air, section, out)
     if run.options.renders:
         with air.open_fields(run.path, metrics.time) as fields:
             renders.render_air_plane(fields.mesh, metrics.time, out / "air_speed_z0.png")
@@ -89,6 +94,67 @@ def air_section(run: RunData, out: Path) -> Section:
             ("air_speed_z0.png", f"|U| on the plane z = 0 at time {metrics.time}")
         )
     return section
+
+
+def _transient(run: RunData) -> bool:
+    """A time-accurate run (``cfd/mode transient``): only its times are physical times."""
+    params = run.parameters
+    return params is not None and params.has("cfd/mode") and params.word("cfd/mode") == "transient"
+
+
+def _window_means(run: RunData, air: Any, section: Section, out: Path) -> None:
+    """``air.window``: the exit-centre probe and the axis line averaged over the window."""
+    window = run.window
+    try:
+        means = air.air_window_means(
+            run.path, window.start, window.end, (-air.EXIT_OFFSET, 0.0, 0.0)
+        )
+    except (MissingInputError, CorruptInputError) as exc:
+        section.notes.append(f"no window means of the air: {exc}")
+        return
+    data = means.to_dict()
+    line = data.pop("centreline")
+    section.metrics["window"] = {
+        **window.to_dict(),
+        "exitCentreVelocity": data["exit_centre_velocity"],
+        "exitCentreVelocityStd": data["exit_centre_velocity_std"],
+        "exitCentreMin": data["exit_centre_min"],
+        "exitCentreMax": data["exit_centre_max"],
+        "probeSamples": data["probe_samples"],
+        "centrelineTimes": data["centreline_times"],
+    }
+    for x in WINDOW_STATIONS:
+        section.metrics["window"][f"centrelineSpeed{x:g}"] = means.centreline_at(x)
+    section.definitions.append(("air window means", definition(type(means))))
+    label = f"mean over t = {window.start:g}-{window.end:g} s"
+    section.rows.append(
+        Row(
+            f"exit centre velocity, {label}",
+            _text(means.exit_centre_velocity),
+            paper_text("air.exitCentreVelocity", "m/s"),
+        )
+    )
+    section.rows.append(
+        Row(
+            "exit centre velocity, standard deviation in time",
+            _text(means.exit_centre_velocity_std),
+            "",
+        )
+    )
+    for x in WINDOW_STATIONS:
+        section.rows.append(
+            Row(f"axis |U| at x = {x:g} m, {label}", _text(means.centreline_at(x)), "")
+        )
+    if line:
+        write_csv(
+            out / "air_centreline_window.csv",
+            ["x_m", "speed_mean_m_s", "axial_velocity_mean_m_s", "speed_std_m_s"],
+            line["x"],
+            line["speed"],
+            line["axialVelocity"],
+            line["speedStd"],
+        )
+        section.tables.append("air_centreline_window.csv")
 
 
 def _text(value: Any) -> str:

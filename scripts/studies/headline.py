@@ -3,9 +3,12 @@
 These are the figures the fidelity ladder compares between levels (SPEC sections 6 and
 8). Each is taken from the report, never recomputed here (docs/report.md defines them):
 
-- ``air.exitCentreVelocity``: ``air.exit_centre_velocity``;
-- ``air.centreline.0.4``, ``air.centreline.0.8``: |U| on the axis at x = 0.4 and 0.8 m,
-  linear in x between the points of the report's ``air_centreline.csv``;
+- ``air.exitCentreVelocity``: ``air.window.exitCentreVelocity``, the time mean of the
+  exit-centre probe over the analysis window (``postprocessing.air.AirWindowMeans``);
+  ``air.exit_centre_velocity`` (the last written time) for a report without it;
+- ``air.centreline.0.4``, ``air.centreline.0.8``: the window mean of |U| on the axis at
+  x = 0.4 and 0.8 m (``air.window.centrelineSpeed0.4``, ``...0.8``), else the last written
+  time's, linear in x between the points of the report's ``air_centreline.csv``;
 - ``particles.peakMeanSpeed.<d>mm``: ``particles.byClass[].peakMeanSpeedAlongX``, the
   headline speed of each size class;
 - ``particles.diffusion.<small|large>.halfAngle`` and ``.halfAngleXY``: the 95 %
@@ -146,13 +149,16 @@ def size_classes(metrics: dict[str, Any]) -> list[float]:
 
 def headline_values(metrics: dict[str, Any], report_dir: Path) -> dict[str, float | None]:
     """Every headline metric of one report (None where the report has no such figure)."""
-    values: dict[str, float | None] = {
-        "air.exitCentreVelocity": _number(_get(metrics, "air", "exit_centre_velocity"))
-    }
+    window = _get(metrics, "air", "window")
+    exit_centre = _get(window, "exitCentreVelocity") if window else None
+    if exit_centre is None:
+        exit_centre = _get(metrics, "air", "exit_centre_velocity")
+    values: dict[str, float | None] = {"air.exitCentreVelocity": _number(exit_centre)}
     has_air = "air" in (metrics.get("sections") or [])
     line = centreline_at(report_dir, CENTRELINE_STATIONS) if has_air else {}
     for x in CENTRELINE_STATIONS:
-        values[f"air.centreline.{x:g}"] = line.get(x)
+        mean = _number(_get(window, f"centrelineSpeed{x:g}")) if window else None
+        values[f"air.centreline.{x:g}"] = mean if mean is not None else line.get(x)
     for entry in _get(metrics, "particles", "byClass") or []:
         d = float(entry["diameter"])
         values[f"particles.peakMeanSpeed.{d * 1e3:g}mm"] = _number(entry.get("peakMeanSpeedAlongX"))
