@@ -13,6 +13,10 @@ run-level STUDY_DIR (NAME | --index I) [--rerun] [--nice N]
     Run one level (a job array's task: ``--index $SLURM_ARRAY_TASK_ID``).
 collect STUDY_DIR [--window T0 T1]
     Write the fidelity table, JSON and plot from the levels that have ended.
+replicates --group NAME RUN... --group NAME RUN... [--json OUT]
+    Two settings, each run with several insertion seeds: every headline metric's change
+    of the second group's mean against the first's, with its standard error and z
+    (studies/replicates.py), as a Markdown table; ``--json`` writes it.
 stiff CASE [-o STUDY_DIR] [--cases NAME ...] [--end-time T] [--np N]
       [--check "VERB [OPTIONS]" ...] [--plan-only] [--rerun] [--nice N]
     The stiff and extreme suite (SPEC section 7): each case is checked before compute
@@ -32,7 +36,7 @@ from pathlib import Path
 
 from casesetup import ParameterError, load_parameters
 
-from studies import stiff
+from studies import replicates, stiff
 from studies.backends import LocalBackend
 from studies.fidelity import collect
 from studies.ladder import MESH_LEVELS, ladder_levels
@@ -72,6 +76,17 @@ def _parser() -> argparse.ArgumentParser:
     col = sub.add_parser("collect", help="fidelity table, JSON and plot of a study")
     col.add_argument("study", type=Path)
     col.add_argument("--window", type=float, nargs=2, metavar=("T0", "T1"))
+
+    rep = sub.add_parser("replicates", help="two settings, several seeds each: change vs scatter")
+    rep.add_argument(
+        "--group",
+        nargs="+",
+        action="append",
+        required=True,
+        metavar="NAME RUN",
+        help="a group's name, then its runs (each with report/metrics.json); give two",
+    )
+    rep.add_argument("--json", type=Path, help="write the comparison as JSON here")
 
     suite = sub.add_parser("stiff", help="the stiff and extreme suite (SPEC section 7)")
     common(suite)
@@ -160,6 +175,22 @@ def _run_level(args: argparse.Namespace) -> int:
     return 0
 
 
+def _replicates(args: argparse.Namespace) -> int:
+    if len(args.group) != 2 or any(len(g) < 3 for g in args.group):
+        print(
+            "error: give two --group NAME RUN RUN [RUN ...] (2 runs or more each)", file=sys.stderr
+        )
+        return 2
+    groups = {g[0]: [Path(run) for run in g[1:]] for g in args.group}
+    (name_a, runs_a), (name_b, runs_b) = groups.items()
+    rows = replicates.compare_replicates(runs_a, runs_b)
+    print(replicates.table(rows, name_a, name_b))
+    if args.json is not None:
+        replicates.write_json(args.json, rows, groups)
+        print(f"written: {args.json}")
+    return 0
+
+
 def _stiff(args: argparse.Namespace) -> int:
     backend = LocalBackend(np=args.np, nice=args.nice, rerun=args.rerun)
     output = args.output or args.case / "studies" / "stiff"
@@ -187,6 +218,8 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "collect":
             print(collect(args.study, args.window).summary())
             return 0
+        if args.command == "replicates":
+            return _replicates(args)
         return _stiff(args)
     except (ParameterError, ValueError, KeyError, IndexError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
