@@ -20,9 +20,11 @@ import subprocess
 import sys
 
 import pytest
+from casesetup import load_parameters
 from conftest import CASES, TEST_CASES, copy_case
 from studies.fidelity import _richardson, relative_errors, worst
 from studies.headline import Metric, metric_catalogue
+from studies.ladder import ladder_levels
 from studies.richardson import extrapolate
 
 from postprocessing.rundata import ReportOptions, RunData
@@ -220,3 +222,17 @@ def test_mesh_group_errors_against_the_extrapolated_value() -> None:
     )
     assert errors == {"a": pytest.approx(5 / 125), "b": pytest.approx(-0.25)}
     assert worst(errors) == (pytest.approx(0.25), "b")
+
+
+def test_default_scene_ladder_has_three_mesh_levels() -> None:
+    # cases/shotcrete's base is the coarse mesh: the default ladder adds quick below it
+    # and medium above, three mesh factors for Richardson, and the reference on medium.
+    params = load_parameters(CASES / "shotcrete")
+    levels = {lv.name: lv for lv in ladder_levels(params)}
+    factors = params.get("mesh/levelFactors")
+    assert levels["mesh-quick"].parameters["mesh/level"] == "quick"
+    assert levels["mesh-medium"].parameters["mesh/level"] == "medium"
+    assert "mesh-coarse" not in levels  # the base's own mesh is the base
+    mesh_factors = {levels[n].mesh_factor for n in ("base", "mesh-quick", "mesh-medium")}
+    assert mesh_factors == {float(factors[m]) for m in ("quick", "coarse", "medium")}
+    assert levels["reference"].parameters["mesh/level"] == "medium"

@@ -4,7 +4,8 @@ One level per setting, each changing one thing from the base (the case as it is)
 the reference (SPEC: "the finest affordable two-way run"):
 
 - base: ``base``, the case's own parameters;
-- mesh: ``mesh-<level>`` for the mesh levels asked (default coarse, medium):
+- mesh: ``mesh-<level>`` for the mesh levels asked (default quick, coarse, medium;
+  the base's own is the base):
   ``mesh/level``;
 - CFD step: ``maxCo-2``, ``maxCo-4``: ``cfdDem/maxCo`` (those below
   ``cfdDem/maxCourant``);
@@ -39,7 +40,8 @@ from casesetup.timestep_guard import timestep_limits
 
 from studies.plan import Level
 
-MESH_LEVELS = ("coarse", "medium")
+# quick below the default scene's coarse: three mesh levels, so Richardson extrapolation
+MESH_LEVELS = ("quick", "coarse", "medium")
 MAX_CO = (2.0, 4.0)
 COUPLING_INTERVALS = (2, 4)
 SMOOTHING_DIAMETERS = (1.5, 2.0, 3.0)
@@ -102,7 +104,7 @@ def ladder_levels(
     ----------
     params : CaseParameters
         The case's parameters (a coupled scene: ``cfdDem``, ``dem``, ``mesh``).
-    mesh_levels : sequence of str, default: ("coarse", "medium")
+    mesh_levels : sequence of str, default: ("quick", "coarse", "medium")
         Mesh levels besides the case's own; the finest is the reference's.
     end_time : float, optional
         ``run/endTime`` of every level (default the case's; `end_time_parameters`).
