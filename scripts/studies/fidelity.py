@@ -378,7 +378,8 @@ def pareto_plot(data: dict[str, Any], catalogue: list[Metric], path: Path) -> No
         yscale="log",
         xlabel="wall time [s]",
         ylabel="worst |error| over the headline metrics",
-        title=f"Error against run time (reference {data['reference']})",
+        # a --reference-metrics file is named by its file name: a full path overflows
+        title=f"Error against run time (reference {Path(str(data['reference'])).name})",
     )
     if front:
         ax.legend(fontsize=8)
