@@ -240,7 +240,9 @@ def test_deposit_arrival_and_bond_events(tmp_path: Path) -> None:
 
 def test_coat_only_encounters(tmp_path: Path) -> None:
     """in.coatEncounters: the paste acts without the bodies touching (kinds 11 and 13),
-    and a film encounter that ends in a contact is no coat-only one.
+    and a film encounter that holds a contact is no coat-only one: on the wall, and
+    between two particles meeting head-on, whose contact's steps the paste does not
+    report beyond the first (the film steps after it continue the encounter).
 
     Durations from the geometry (the film acts while the gap is below h_f = 0.25 mm; the
     1e-5 Pa s film bends the paths by < 1 nm): the pass at 8.1 mm between centres lasts
@@ -257,7 +259,7 @@ def test_coat_only_encounters(tmp_path: Path) -> None:
     _, records = read_events(tmp_path / "events")
     got = counts(records)
     expected = {"coatOnlyParticleParticle": 1, "coatOnlySprayedWall": 1, "particleSprayedWall": 1,
-                "firstSprayedWallContact": 1, "arrived": 1}  # fmt: skip
+                "firstSprayedWallContact": 1, "arrived": 1, "particleParticle": 1}  # fmt: skip
     assert {k: v for k, v in got.items() if v} == expected
     (pair,) = records[records["kind"] == KIND["coatOnlyParticleParticle"]]
     assert (pair["idI"], pair["idJ"], pair["flags"]) == (1, 2, 0)
@@ -271,4 +273,7 @@ def test_coat_only_encounters(tmp_path: Path) -> None:
     assert slide["x"] == pytest.approx(0.02, rel=1e-6)  # on the wall
     (touch,) = records[records["kind"] == KIND["particleSprayedWall"]]
     assert touch["idI"] == 4
+    (head_on,) = records[records["kind"] == KIND["particleParticle"]]
+    assert (head_on["idI"], head_on["idJ"], head_on["flags"]) == (5, 6, 0)
+    assert head_on["value1"] == pytest.approx(2.0, rel=1e-3)  # the film barely slows them
     assert "not located in any whitelist" not in log

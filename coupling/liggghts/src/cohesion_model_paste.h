@@ -100,7 +100,7 @@ namespace ContactModels
         isWall_(cmb->is_wall()),
         contact_(NULL), viscosity_(NULL), yieldStress_(NULL), roughness_(NULL), range_(NULL),
         offset_(NULL), maxSpeed_(50.0), nTypes_(0),
-        coatOffset_(-1), bondCount_(NULL), events_(NULL)
+        coatOffset_(-1), bondCount_(NULL), links_(NULL), nlocal_(0), events_(NULL)
     {
         // coat encounters are tracked where collisions are (surface model "events",
         // constructed before this model)
@@ -144,12 +144,14 @@ namespace ContactModels
                               "cohesion paste in pair_style gran too, or define "
                               "'fix bondCount all property/atom bondCount vector no no no 0 0 -1'");
 
-        // per type pair: c / R*^2 and F_a / R*; the lubrication log ln(h_L / h_a) must
-        // be positive where paste acts
+        // per type pair, in one table (no per-call lookups through the property
+        // tables): h_f, the reach h_f + maxSpeed dt / 2 (connectToProperties runs at
+        // every run's init, after a change of the step), c / R*^2 and F_a / R*; the
+        // lubrication log ln(h_L / h_a) must be positive where paste acts
         const int n = registry.max_type();
         nTypes_ = n;
-        dampingPerArea_.assign((n + 1) * (n + 1), 0.0);
-        adhesionPerRadius_.assign((n + 1) * (n + 1), 0.0);
+        pairs_.assign((n + 1) * (n + 1), PairTable());
+        const double margin = 0.5 * maxSpeed_ * update->dt;
         double range = 0.0;
         for (int a = 1; a <= n; a++)
             for (int b = 1; b <= n; b++)
@@ -165,19 +167,25 @@ namespace ContactModels
                     error->all(FLERR, msg.str().c_str());
                 }
                 range = std::max(range, range_[a][b]);
-                dampingPerArea_[a * (n + 1) + b] =
-                    6.0 * M_PI * viscosity_[a][b] * log(layer / roughness_[a][b]) / range_[a][b];
-                adhesionPerRadius_[a * (n + 1) + b] = 2.0 * M_PI * yieldStress_[a][b] * layer;
+                PairTable & t = pairs_[a * (n + 1) + b];
+                t.active = true;
+                t.range = range_[a][b];
+                t.reach = range_[a][b] + margin;
+                t.dampingPerArea = 6.0 * M_PI * viscosity_[a][b] * log(layer / roughness_[a][b]) / range_[a][b];
+                t.adhesionPerRadius = 2.0 * M_PI * yieldStress_[a][b] * layer;
             }
         // pairs (and walls) whose step path reaches into the film must reach
         // surfacesClose; the model keeps no history, so nothing else is needed
-        neighbor->register_contact_dist_extra(range + 0.5 * maxSpeed_ * update->dt);
+        neighbor->register_contact_dist_extra(range + margin);
     }
 
     void beginPass(SurfacesIntersectData & sidata, ForceData &, ForceData &)
     {
         if (isWall_ || !sidata.computeflag) return;
         SHOTCRETE_PARAMS::resetPairLinks(lmp, bondCount_);
+        // the pass counts particle-particle links here (countLink without its lookups)
+        links_ = bondCount_->array_atom;
+        nlocal_ = atom->nlocal;
     }
 
     void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -186,17 +194,16 @@ namespace ContactModels
     // film just before or after touching); the plain contact carries the rest
     void surfacesIntersect(SurfacesIntersectData & sidata, ForceData & i_forces, ForceData & j_forces)
     {
-        const int a = sidata.itype, b = sidata.jtype;
-        if (contact_[a][b] == 0.0) return;
+        const PairTable & t = pairs_[sidata.itype * (nTypes_ + 1) + sidata.jtype];
+        if (!t.active) return;
         const int j = isWall_ ? -1 : sidata.j;
         if (!zone_.containsContact(atom->x, sidata.i, j)) return;
-        const double rEff = isWall_ ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
-        const double gap = -sidata.deltan;
+        const double rEff = isWall_ ? sidata.radi : sidata.radi * sidata.radj / sidata.radsum;
         double Fn;
-        film(a, b, gap, sidata.vn, rEff, Fn);
+        film(t, -sidata.deltan, sidata.vn, rEff, Fn);
         apply(Fn, sidata.en, i_forces, j_forces);
-        if (sidata.computeflag) SHOTCRETE_PARAMS::countLink(lmp, bondCount_, sidata.i, j);
-        encounter(sidata, j, gap, sidata.vn, sidata.en, sidata.r, Fn);
+        if (sidata.computeflag) link(sidata.i, j);
+        encounter(sidata, j, -sidata.deltan, sidata.vn, sidata.en, sidata.r, Fn, true);
     }
 
     inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -206,8 +213,8 @@ namespace ContactModels
     {
         // set again below by the encounter if the paste acts
         if (coatOffset_ >= 0 && scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_COHESION_MODEL;
-        const int a = scdata.itype, b = scdata.jtype;
-        if (contact_[a][b] == 0.0) return;
+        const PairTable & t = pairs_[scdata.itype * (nTypes_ + 1) + scdata.jtype];
+        if (!t.active) return;
         double en[3], r, gap, rEff;
         int j;
         if (isWall_)
@@ -216,66 +223,102 @@ namespace ContactModels
             const SurfacesIntersectData & sidata = static_cast<const SurfacesIntersectData &>(scdata);
             r = sidata.r;
             gap = r - scdata.radi;
-            if (gap >= range_[a][b] + 0.5 * maxSpeed_ * update->dt) return;
+            if (gap >= t.reach) return;
+            if (!zone_.containsContact(atom->x, scdata.i, -1)) return;
             vectorCopy3D(sidata.en, en);
             rEff = scdata.radi;
             j = -1;
         }
         else
         {
+            // beyond the reach (most pairs of the contact distance with surface model
+            // "events"), or outside the zone: no square root
+            const double reachSum = scdata.radsum + t.reach;
+            if (scdata.rsq >= reachSum * reachSum) return;
+            j = scdata.j;
+            if (!zone_.containsContact(atom->x, scdata.i, j)) return;
             r = sqrt(scdata.rsq);
             gap = r - scdata.radsum;
-            if (gap >= range_[a][b] + 0.5 * maxSpeed_ * update->dt) return;
-            vectorScalarMult3D(scdata.delta, 1.0 / r, en);
+            const double rinv = 1.0 / r;
+            vectorScalarMult3D(scdata.delta, rinv, en);
             rEff = scdata.radi * scdata.radj / scdata.radsum;
-            j = scdata.j;
         }
-        if (!zone_.containsContact(atom->x, scdata.i, j)) return;
-        double vrel[3];
-        vectorSubtract3D(scdata.v_i, scdata.v_j, vrel);
-        const double vn = vectorDot3D(vrel, en);
+        const double vn = (scdata.v_i[0] - scdata.v_j[0]) * en[0] + (scdata.v_i[1] - scdata.v_j[1]) * en[1] +
+                          (scdata.v_i[2] - scdata.v_j[2]) * en[2];
         double Fn;
-        if (!film(a, b, gap, vn, rEff, Fn)) return;
+        if (!film(t, gap, vn, rEff, Fn)) return;
         apply(Fn, en, i_forces, j_forces);
         scdata.has_force_update = true;
-        if (scdata.computeflag && gap < range_[a][b])
-            SHOTCRETE_PARAMS::countLink(lmp, bondCount_, scdata.i, j);
-        encounter(scdata, j, gap, vn, en, r, Fn);
+        if (scdata.computeflag && gap < t.range) link(scdata.i, j);
+        encounter(scdata, j, gap, vn, en, r, Fn, false);
     }
 
   private:
+    // the constants of one type pair (connectToProperties)
+    struct PairTable
+    {
+        PairTable() : active(false), range(0.0), reach(0.0), dampingPerArea(0.0), adhesionPerRadius(0.0) {}
+        bool active;               // pasteContact 1
+        double range;              // h_f
+        double reach;              // h_f + maxSpeed dt / 2: the farthest gap visited
+        double dampingPerArea;     // c / R*^2
+        double adhesionPerRadius;  // F_a / R*
+    };
+
     const bool isWall_;
     double **contact_, **viscosity_, **yieldStress_, **roughness_, **range_;
     double *offset_;
     SHOTCRETE_PARAMS::SprayedWallZone zone_;
     double maxSpeed_;
     int nTypes_;
-    std::vector<double> dampingPerArea_, adhesionPerRadius_;   // c / R*^2, F_a / R*
+    std::vector<PairTable> pairs_;     // [a * (nTypes_ + 1) + b]
     int coatOffset_;                   // the coat encounter's history slots, -1: none
     FixPropertyAtom *bondCount_;
+    double **links_;                   // bondCount's array in this pair pass (beginPass)
+    int nlocal_;
     FixCollisionEvents *events_;
 
+    // a paste link of i with j (j < 0: a wall): SHOTCRETE_PARAMS::countLink, the pair
+    // pass with the array and nlocal of its beginPass
+    inline void link(int i, int j)
+    {
+        if (j < 0)
+        {
+            SHOTCRETE_PARAMS::countLink(lmp, bondCount_, i, j);
+            return;
+        }
+        links_[i][0] += 1.0;
+        if (j < nlocal_) links_[j][0] += 1.0;
+    }
+
     // a step in which the paste acted: the coat encounter of fix collision/events (its
-    // history is kept over re-neighbouring while the paste acts)
+    // history is kept over re-neighbouring while the paste acts). While the bodies touch
+    // (touching) only the contact's first step is reported: an encounter that holds a
+    // contact is not coat-only and is not written, and an encounter that starts in the
+    // step after a contact continues it (FixCollisionEvents::coatPairTouch).
     inline void encounter(SurfacesCloseData & data, int j, double gap, double vn, const double *en,
-                          double r, double Fn)
+                          double r, double Fn, bool touching)
     {
         if (!events_ || !(data.computeflag && data.shearupdate)) return;
         if (isWall_)
         {
             const int wall = events_->wallIndex(data.fix_mesh);
-            if (wall >= 0) events_->coatWallStep(wall, data.i, en, r, vn, fabs(Fn));
+            if (wall < 0) return;
+            if (touching) events_->coatWallTouch(wall, data.i, en, r, vn, fabs(Fn));
+            else events_->coatWallStep(wall, data.i, en, r, vn, fabs(Fn), true);
         }
         else if (coatOffset_ >= 0 && data.contact_history)
         {
-            if (data.contact_flags) *data.contact_flags |= CONTACT_COHESION_MODEL;
-            events_->coatPairStep(data.i, j, en, data.radi + 0.5 * gap, vn, fabs(Fn),
-                                  &data.contact_history[coatOffset_]);
+            double *coat = &data.contact_history[coatOffset_];
+            if (touching)
+                events_->coatPairTouch(data.i, j, en, data.radi + 0.5 * gap, vn, fabs(Fn), coat);
+            else
+            {
+                if (data.contact_flags) *data.contact_flags |= CONTACT_COHESION_MODEL;
+                events_->coatPairStep(data.i, j, en, data.radi + 0.5 * gap, vn, fabs(Fn), coat, true);
+            }
         }
     }
-
-    inline double adhesion(int a, int b, double rEff) const
-    { return adhesionPerRadius_[a * (nTypes_ + 1) + b] * rEff; }
 
     // Length of [lo, hi] inside [from, to].
     static inline double inside(double lo, double hi, double from, double to)
@@ -284,25 +327,45 @@ namespace ContactModels
     // The film force Fn at gap g (< 0: overlap) and normal velocity vn (dg/dt): the
     // dashpot on the share of the step's path [g - |vn| dt/2, g + |vn| dt/2] inside
     // (0, h_f), the adhesion on its share below h_f. Returns whether any acted.
-    inline bool film(int a, int b, double g, double vn, double rEff, double & Fn) const
+    // The common cases first: a step wholly in the overlap (a resting contact of a
+    // deposit: adhesion only), wholly beyond h_f, wholly in the film; the shares of a
+    // step that crosses 0 or h_f as before (the same values up to round-off).
+    inline bool film(const PairTable & t, double g, double vn, double rEff, double & Fn) const
     {
-        Fn = 0.0;
-        const double h = range_[a][b];
+        const double h = t.range;
         const double half = 0.5 * fabs(vn) * update->dt;
+        const double lo = g - half, hi = g + half;
+        if (lo >= h)
+        {
+            Fn = 0.0;
+            return false;
+        }
+        const double adhesion = t.adhesionPerRadius * rEff;
+        if (hi <= 0.0)
+        {
+            Fn = -adhesion;
+            return true;
+        }
+        const double damping = t.dampingPerArea * rEff * rEff;
+        if (lo >= 0.0 && hi <= h)
+        {
+            // half > 0 here unless g is exactly 0 or h_f with vn = 0, where the dashpot is 0
+            Fn = -damping * vn - adhesion;
+            return true;
+        }
         double inFilm, belowRange;
         if (half > 0.0)
         {
-            inFilm = inside(g - half, g + half, 0.0, h) / (2.0 * half);
-            belowRange = inside(g - half, g + half, -HUGE_VAL, h) / (2.0 * half);
+            const double share = 1.0 / (2.0 * half);
+            inFilm = inside(lo, hi, 0.0, h) * share;
+            belowRange = (std::min(hi, h) - lo) * share;
         }
         else
         {
             inFilm = (g > 0.0 && g < h) ? 1.0 : 0.0;
-            belowRange = g < h ? 1.0 : 0.0;
+            belowRange = 1.0;
         }
-        if (belowRange == 0.0) return false;
-        const double damping = dampingPerArea_[a * (nTypes_ + 1) + b] * rEff * rEff;
-        Fn = -inFilm * damping * vn - belowRange * adhesion(a, b, rEff);
+        Fn = -inFilm * damping * vn - belowRange * adhesion;
         return true;
     }
 

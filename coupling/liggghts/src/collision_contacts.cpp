@@ -72,13 +72,24 @@ void FixCollisionEvents::pairOnset(int i, int j, const double *en, double cri, d
     touchedDeposit(i, j);
 }
 
-void FixCollisionEvents::coatPairOnset(int i, int j, const double *en, double cri, double vn, double *h)
+void FixCollisionEvents::coatPairOnset(int i, int j, const double *en, double cri, double vn, double *h,
+                                       bool afterContact)
 {
-    if (h[LAST_STEP] != 0.0 && recordsPair(i, j) && !coatTouched(h, h - coatPairOffset_ + pairOffset_))
+    const double *contact = h - coatPairOffset_ + pairOffset_;
+    if (h[LAST_STEP] != 0.0 && recordsPair(i, j) && !coatTouched(h, contact))
         writePair(COAT_PARTICLE_PARTICLE, i, j, h, false);
     double point[3], velocity[3];
     pairOnsetPoint(atom, i, j, en, cri, point, velocity);
     startState(h, point, velocity, vn);
+    if (afterContact) continueContact(h, contact);
+}
+
+// an encounter starting while the contact (slots: contact) is open or in the step after it
+// ended holds that contact: its onset is the contact's, so coatTouched() is true
+void FixCollisionEvents::continueContact(double *coat, const double *contact) const
+{
+    if (contact[LAST_STEP] != 0.0 && contact[LAST_STEP] >= double(update->ntimestep) - 1.0)
+        coat[ONSET_STEP] = contact[ONSET_STEP];
 }
 
 // a contact of particle i with a wall (over any of its triangles); the point is on the wall
@@ -92,13 +103,16 @@ void FixCollisionEvents::wallOnset(int wall, int i, const double *en, double r, 
     if (wall == SPRAYED_WALL) touchedSprayedWall(i);
 }
 
-void FixCollisionEvents::coatWallOnset(int wall, int i, const double *en, double r, double vn, double *s)
+void FixCollisionEvents::coatWallOnset(int wall, int i, const double *en, double r, double vn, double *s,
+                                       bool afterContact)
 {
-    if (s[LAST_STEP] != 0.0 && !coatTouched(s, wallState_[wall]->array_atom[i]))
+    const double *contact = wallState_[wall]->array_atom[i];
+    if (s[LAST_STEP] != 0.0 && !coatTouched(s, contact))
         writeContact(coatKind(wall), atom->tag[i], -1, 2.0 * atom->radius[i], s, false);
     double point[3];
     for (int k = 0; k < 3; k++) point[k] = atom->x[i][k] - r * en[k];
     startState(s, point, atom->v[i], vn);
+    if (afterContact) continueContact(s, contact);
 }
 
 /* ----------------------------------------------------------------------

@@ -138,25 +138,45 @@ class FixCollisionEvents : public Fix {
 
   // cohesion models "bond" and "paste": one step in which the cohesion acts; cri: centre
   // of i to the middle of the gap or overlap, Fn: the magnitude of the cohesion's normal
-  // force, hist: the encounter's N_CONTACT_SLOTS
+  // force, hist: the encounter's N_CONTACT_SLOTS. afterContact (cohesion model "paste",
+  // which reports no steps of a contact but its first, coatPairTouch): an encounter that
+  // starts while the bodies touch or in the step after they touched continues that
+  // contact (it is not coat-only).
   void registerCoatPairHistory(int offset) { coatPairOffset_ = offset; }
-  inline void coatPairStep(int i, int j, const double *en, double cri, double vn, double Fn, double *hist)
+  inline void coatPairStep(int i, int j, const double *en, double cri, double vn, double Fn, double *hist,
+                           bool afterContact = false)
   {
     const double step = double(update->ntimestep);
-    if (hist[LAST_STEP] == 0.0 || hist[LAST_STEP] != step - 1.0) coatPairOnset(i, j, en, cri, vn, hist);
+    if (hist[LAST_STEP] == 0.0 || hist[LAST_STEP] != step - 1.0)
+      coatPairOnset(i, j, en, cri, vn, hist, afterContact);
     hist[LAST_STEP] = step;
     contactPeak(Fn, hist);
   }
-  inline void coatWallStep(int wall, int i, const double *en, double r, double vn, double Fn)
+  inline void coatWallStep(int wall, int i, const double *en, double r, double vn, double Fn,
+                           bool afterContact = false)
   {
     double *state = coatWallState_[wall]->array_atom[i];
     const double step = double(update->ntimestep);
     if (state[LAST_STEP] != step)
     {
-      if (state[LAST_STEP] == 0.0 || state[LAST_STEP] != step - 1.0) coatWallOnset(wall, i, en, r, vn, state);
+      if (state[LAST_STEP] == 0.0 || state[LAST_STEP] != step - 1.0)
+        coatWallOnset(wall, i, en, r, vn, state, afterContact);
       state[LAST_STEP] = step;
     }
     contactPeak(Fn, state);
+  }
+  // cohesion model "paste" in a step in which the bodies touch (after surface model
+  // "events" saw the contact): only the contact's first step is an encounter step. An
+  // encounter that holds a contact is not written, so the others need no tracking (in a
+  // deposit, the paste acts on every resting contact every step).
+  inline void coatPairTouch(int i, int j, const double *en, double cri, double vn, double Fn, double *hist)
+  {
+    const double *contact = hist - coatPairOffset_ + pairOffset_;
+    if (contact[ONSET_STEP] == double(update->ntimestep)) coatPairStep(i, j, en, cri, vn, Fn, hist, true);
+  }
+  inline void coatWallTouch(int wall, int i, const double *en, double r, double vn, double Fn)
+  {
+    if (wallState(wall, i)[ONSET_STEP] == double(update->ntimestep)) coatWallStep(wall, i, en, r, vn, Fn, true);
   }
 
   // --- bond events, called by cohesion model "bond"; j = -1 for a bond to a wall
@@ -199,8 +219,9 @@ class FixCollisionEvents : public Fix {
   void startState(double *state, const double *point, const double *velocity, double vn) const;
   void pairOnset(int i, int j, const double *en, double cri, double vn, double *hist);
   void wallOnset(int wall, int i, const double *en, double r, double vn, double *state);
-  void coatPairOnset(int i, int j, const double *en, double cri, double vn, double *hist);
-  void coatWallOnset(int wall, int i, const double *en, double r, double vn, double *state);
+  void coatPairOnset(int i, int j, const double *en, double cri, double vn, double *hist, bool afterContact);
+  void coatWallOnset(int wall, int i, const double *en, double r, double vn, double *state, bool afterContact);
+  void continueContact(double *coat, const double *contact) const;
   void writeContact(int kind, int idI, int idJ, double diameterI, const double *state, bool open);
   void writePair(int kind, int i, int j, const double *state, bool open);
   bool coatTouched(const double *coat, const double *contact) const;
