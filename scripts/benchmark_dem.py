@@ -16,7 +16,10 @@ poured into a steel tray and settled, then timed over a few short runs
   away from the bed (what the model costs where no paste acts, e.g. the jet) and over it
   (every contact and film of the bed under paste: the deposit);
 - pasteEventsOff / pasteEventsOn: the same with `surface events` (the shotcrete scene's
-  contact law), to compare with hertzMindlinEvents.
+  contact law), to compare with hertzMindlinEvents;
+- the paste configurations reach pairs up to h_f + pasteMaxSpeed dt / 2 with the bed's own
+  speed bound (6 m/s); pasteOnSceneReach / pasteEventsOnSceneReach: "on" with the reach the
+  shotcrete scene needs at its step (see SCENE_REACH_SPEED).
 
 Throughput is particle-steps per second of each timed run, best of the repeats (and of
 the rounds: with --rounds 2 every configuration runs twice, the second round in reverse
@@ -60,16 +63,26 @@ BONDED = "model hertz tangential history/bonded cohesion bond rolling_friction e
 HISTORY_BONDED = "model hertz tangential history/bonded rolling_friction epsd2"
 PASTE = "model hertz tangential history/bonded cohesion paste rolling_friction epsd2"
 PASTE_EVENTS = PASTE + " surface events"
-CONFIGS = {  # name: (pair model, wall model, events fix, bonded (paste) timed run)
+# The paste reaches pairs and walls up to h_f + pasteMaxSpeed dt / 2 (its film charges a
+# step's whole path). The bed's own bound: poured at 0.5 m/s from at most 0.29 m,
+# 0.5 + sqrt(2 g 0.29) = 2.9 m/s, twice that between two particles: 6 m/s, reach
+# 0.25 + 0.03 mm. The shotcrete scene's, at its step 3.125e-6 s: twice the time-step
+# guard's impact-speed bound of 53 m/s (the guard's particle-particle speed) over half a
+# step is 0.166 mm, which the bed's step 1e-5 s gives at 33 m/s ("SceneReach").
+BED_SPEED = "pasteMaxSpeed 6"
+SCENE_REACH_SPEED = "pasteMaxSpeed 33"
+CONFIGS = {  # name: (pair model, wall model, events fix, bonded (paste) timed run[, settings])
     "hertzMindlin": (STOCK, STOCK, 0, 0),
     "hertzMindlinEvents": (EVENTS, EVENTS, 1, 0),
     "historyBonded": (HISTORY_BONDED, HISTORY_BONDED, 0, 0),
     "bondModelUnbonded": (BONDED, EVENTS, 1, 0),
     "bondModelBonded": (BONDED, EVENTS, 1, 1),
-    "pasteOff": (PASTE, PASTE, 0, 0),
-    "pasteOn": (PASTE, PASTE, 0, 1),
-    "pasteEventsOff": (PASTE_EVENTS, PASTE_EVENTS, 1, 0),
-    "pasteEventsOn": (PASTE_EVENTS, PASTE_EVENTS, 1, 1),
+    "pasteOff": (PASTE, PASTE, 0, 0, BED_SPEED),
+    "pasteOn": (PASTE, PASTE, 0, 1, BED_SPEED),
+    "pasteEventsOff": (PASTE_EVENTS, PASTE_EVENTS, 1, 0, BED_SPEED),
+    "pasteEventsOn": (PASTE_EVENTS, PASTE_EVENTS, 1, 1, BED_SPEED),
+    "pasteOnSceneReach": (PASTE, PASTE, 0, 1, SCENE_REACH_SPEED),
+    "pasteEventsOnSceneReach": (PASTE_EVENTS, PASTE_EVENTS, 1, 1, SCENE_REACH_SPEED),
 }
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 TICK = os.sysconf("SC_CLK_TCK")
@@ -116,7 +129,10 @@ def run_sampled(cmd: list[str], cwd: Path, runs: int) -> tuple[int, list[dict[in
 
 def measure(work: Path, name: str, nprocs: int, args: argparse.Namespace) -> dict:
     """Run one configuration; return its settling and timed-run figures."""
-    pair, wall, events, bonded = CONFIGS[name]
+    pair, wall, events, bonded, *settings = CONFIGS[name]
+    # the models' settings follow the pair model, and the wall's own keywords in fix wall/gran
+    pair = " ".join([pair, *settings])
+    wall = " ".join([wall, "mesh n_meshes 1 meshes tray", *settings])
     run_dir = work / f"{name}_np{nprocs}_{len(list(work.glob(f'{name}_np{nprocs}_*')))}"
     run_dir.mkdir()
     tray = run_dir / "tray.stl"
