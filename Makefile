@@ -30,7 +30,7 @@ TEST_FAST := tests/test_import_graph.py tests/test_packaging.py tests/test_atomi
 	tests/test_seed000_accelerator.py tests/test_coupling_checks.py tests/test_timestep_guard.py \
 	tests/test_studies_stiff.py tests/test_report_window.py tests/test_report_strict.py \
 	tests/test_report_synthetic.py tests/test_scene.py tests/test_coupling_log.py \
-	tests/test_report_schema.py \
+	tests/test_report_schema.py tests/test_air_window_means.py tests/test_studies_replicates.py \
 	--deselect tests/test_report_synthetic.py::test_corrupt_input_names_the_file_and_keeps_no_partial_report
 test-fast: build
 	$(ENV) && python -m pytest $(TEST_FAST) $(PYTEST_ARGS)
