@@ -29,6 +29,7 @@ from postprocessing.air.fields import open_fields, solution_times
 from postprocessing.particles import JetPopulation
 from postprocessing.sizes import particle_mass
 from postprocessing.snapshots import ParticleSnapshot
+from postprocessing.window import in_interval
 
 # Planes [m]: just downstream of the exit, the ladder's centreline stations; the report
 # adds the entry of the near-wall zone, L_w - d_w.
@@ -195,8 +196,9 @@ class MomentumBudget:
 
 def window_air_times(case_dir: Path, start: float, end: float) -> list[str]:
     """Written air times in [start, end], at most `MAX_AIR_TIMES` evenly spaced ones."""
-    slack = 1e-9 * max(abs(end), 1.0)
-    times = [t for t in solution_times(case_dir) if start - slack <= float(t) <= end + slack]
+    written = solution_times(case_dir)
+    inside = in_interval([float(t) for t in written], start, end)
+    times = [t for t, keep in zip(written, inside, strict=True) if keep]
     if len(times) > MAX_AIR_TIMES:
         pick = np.unique(np.round(np.linspace(0, len(times) - 1, MAX_AIR_TIMES)).astype(int))
         times = [times[i] for i in pick]

@@ -35,6 +35,14 @@ SOURCES = {
 }
 
 
+def in_interval(times: ArrayLike, start: float, end: float) -> NDArray[np.bool_]:
+    """Which of ``times`` lie in [start, end], a bound within `TIME_TOLERANCE` (relative
+    to max(|end|, 1 s)) counting as on it."""
+    t = np.asarray(times, dtype=np.float64)
+    slack = TIME_TOLERANCE * max(abs(end), 1.0)
+    return (t >= start - slack) & (t <= end + slack)
+
+
 @dataclass(frozen=True)
 class AnalysisWindow:
     """The closed time interval [start, end] of the window metrics.
@@ -59,9 +67,7 @@ class AnalysisWindow:
 
     def contains(self, times: ArrayLike) -> NDArray[np.bool_]:
         """Which of ``times`` lie in [T0, T1] (within `TIME_TOLERANCE`)."""
-        t = np.asarray(times, dtype=np.float64)
-        slack = TIME_TOLERANCE * max(abs(self.end), 1.0)
-        return (t >= self.start - slack) & (t <= self.end + slack)
+        return in_interval(times, self.start, self.end)
 
     def snapshots(self, snapshots: Sequence[ParticleSnapshot]) -> list[ParticleSnapshot]:
         """The snapshots whose time lies in the window."""

@@ -21,11 +21,10 @@ import numpy as np
 from postprocessing.air.fields import probe_history
 from postprocessing.errors import CorruptInputError, MissingInputError
 from postprocessing.jsonvalues import json_safe
+from postprocessing.window import in_interval
 
 LINES_DIR = "postProcessing/air_lines"
 CENTRELINE_FILE = "centreline_U.csv"
-# Times within this relative distance of a window bound count as on it.
-TIME_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -70,13 +69,9 @@ class AirWindowMeans:
         return float(np.interp(x, xs, speed))
 
 
-def _inside(times: np.ndarray, start: float, end: float) -> np.ndarray:
-    slack = TIME_TOLERANCE * max(abs(end), 1.0)
-    return (times >= start - slack) & (times <= end + slack)
-
-
-def _exit_probe(case_dir: Path, exit_point: tuple[float, float, float]) -> int:
-    _, locations, _ = probe_history(case_dir)
+def _exit_probe(
+    case_dir: Path, locations: np.ndarray, exit_point: tuple[float, float, float]
+) -> int:
     distance = np.linalg.norm(locations - np.asarray(exit_point), axis=1)
     index = int(np.argmin(distance))
     if distance[index] > 1e-9:
@@ -97,10 +92,10 @@ def exit_probe_mean(
     (`postprocessing.air.probe_history`).
     """
     case_dir = Path(case_dir)
-    index = _exit_probe(case_dir, exit_point)
-    times, _, velocity = probe_history(case_dir)
+    times, locations, velocity = probe_history(case_dir)
+    index = _exit_probe(case_dir, locations, exit_point)
     speed = np.linalg.norm(velocity[:, index, :], axis=1)
-    inside = _inside(times, start, end) & np.isfinite(speed)
+    inside = in_interval(times, start, end) & np.isfinite(speed)
     t, u = times[inside], speed[inside]
     if t.size < 2 or t[-1] <= t[0]:
         return None, None, None, None, int(t.size)
@@ -143,7 +138,7 @@ def centreline_mean(
             if (directory / CENTRELINE_FILE).is_file():
                 entries.append((t, directory))
     entries.sort(key=lambda e: e[0])
-    inside = _inside(np.array([t for t, _ in entries]), start, end) if entries else []
+    inside = in_interval([t for t, _ in entries], start, end)
     chosen = [d for (_, d), keep in zip(entries, inside, strict=True) if keep]
     if not chosen:
         return [], {}
