@@ -1,6 +1,6 @@
 """Benchmark from finished runs: cost of each part of a coupling step against particle count.
 
-Reads the per-step log of coupled runs (``postProcessing/cfdDemCoupling/0/coupling.dat``,
+Reads the per-step log of coupled runs (``postProcessing/cfdDemCoupling/<start>/coupling.dat``,
 whose ``wall<Part>`` and ``cpu<Part>`` columns are the seconds of each step in each part,
 scripts/profile_coupling.py) and splits the steps into bins of the number of particles
 in the domain. Per bin and per run it gives the mean CPU time per coupling step of the

@@ -1,8 +1,8 @@
 """Where the time of a coupled run goes: the per-step profile of ``cfdDemFoam``.
 
-Reads ``postProcessing/cfdDemCoupling/0/coupling.dat`` of a run (one line per CFD step,
-written by the solver's ``couplingLog``; columns named in its header) and prints, over
-the steps of a time window:
+Reads ``postProcessing/cfdDemCoupling/<start>/coupling.dat`` of a run (one line per CFD
+step, written by the solver's ``couplingLog``; columns named in its header; the attempts
+of a resumed run joined) and prints, over the steps of a time window:
 
 - per part of a step (``UEqn pEqn turbulence cfdOther DEM locate voidFraction drag
   smoothing communication write``, as defined in ``couplingProfile.H``) the mean wall
