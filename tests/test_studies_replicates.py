@@ -65,6 +65,9 @@ def test_a_group_of_one_run_is_refused(tmp_path: Path) -> None:
     proc = _studies("replicates", "--group", "A", str(a), "--group", "B", *map(str, b))
     assert proc.returncode == 2
     assert "2 runs or more each" in proc.stderr
+    same = _studies("replicates", "--group", "A", *map(str, b), "--group", "A", *map(str, b))
+    assert same.returncode == 2
+    assert "both --group are named 'A'" in same.stderr
 
 
 def test_a_run_without_a_report_is_named(tmp_path: Path) -> None:

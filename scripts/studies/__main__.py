@@ -181,8 +181,12 @@ def _replicates(args: argparse.Namespace) -> int:
             "error: give two --group NAME RUN RUN [RUN ...] (2 runs or more each)", file=sys.stderr
         )
         return 2
-    groups = {g[0]: [Path(run) for run in g[1:]] for g in args.group}
-    (name_a, runs_a), (name_b, runs_b) = groups.items()
+    (name_a, *a), (name_b, *b) = args.group
+    if name_a == name_b:
+        print(f"error: both --group are named {name_a!r}; give each its own name", file=sys.stderr)
+        return 2
+    runs_a, runs_b = [Path(run) for run in a], [Path(run) for run in b]
+    groups = {name_a: runs_a, name_b: runs_b}
     rows = replicates.compare_replicates(runs_a, runs_b)
     print(replicates.table(rows, name_a, name_b))
     if args.json is not None:
