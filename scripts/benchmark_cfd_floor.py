@@ -14,8 +14,9 @@ coupled run's mean step over the ``--steps`` steps before ``T`` (coupling.dat), 
 steps, no function objects, no writes.
 
 Measured: wall seconds (``time.monotonic``), the master's ``ExecutionTime`` (CPU) over
-the steps, pressure iterations per step, the largest Courant number, the load average
-before and after; beside it the coupled run's CFD parts (UEqn + pEqn + turbulence +
+the steps, pressure iterations per step, the largest Courant number, the machine's state
+before and after (load averages and busiest processes, ``benchmark_dpmfoam.machine_state``);
+beside it the coupled run's CFD parts (UEqn + pEqn + turbulence +
 cfdOther, scripts/profile_coupling.py) over the steps before ``T``. Writes ``--out``
 (JSON, atomically). Timings are never asserted.
 
@@ -29,7 +30,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import re
 import shutil
 import subprocess
@@ -37,10 +37,11 @@ import sys
 import time
 from pathlib import Path
 
+from benchmark_dpmfoam import machine_state
 from profile_coupling import GROUPS, profile
 
 from postprocessing.atomic import write_atomically
-from postprocessing.coupling_log import read_coupling_log
+from postprocessing.coupling_log import TIME_TOLERANCE, read_coupling_log
 
 COUPLED_INLET = re.compile(
     r"inlet\s*\{[^}]*?type\s+superficialVelocityInlet;.*?\n    \}", flags=re.S
@@ -157,15 +158,19 @@ def main(argv: list[str] | None = None) -> int:
 
     run = args.run.resolve()
     t = args.time or _checkpoint_time(run)
-    log = read_coupling_log(run)
-    before = log["time"] <= float(t) + 1e-12
-    window = log["time"][before][-args.steps :]
-    t_from = float(window[0] - log["deltaT"][before][-args.steps])
+    times = read_coupling_log(run)["time"]
+    times = times[times <= float(t) + TIME_TOLERANCE]
+    if times.size < args.steps:
+        sys.exit(
+            f"{run}: {times.size} coupled steps up to t = {t}, fewer than --steps {args.steps}"
+        )
+    # the last --steps steps up to the checkpoint: those ending after the one before them
+    t_from = float(times[-args.steps - 1]) if times.size > args.steps else 0.0
     coupled = profile(run, t_from, float(t))
     delta_t = coupled["meanDeltaT"]
     ranks = build_case(run, args.work.resolve(), t, delta_t, args.steps)
 
-    load_before = list(os.getloadavg())
+    machine_before = machine_state()
     wall = _mpirun(args.work.resolve(), ranks, ["pimpleFoam"], "log.pimpleFoam")
     figures = _log_figures(args.work / "log.pimpleFoam")
     cfd_parts = GROUPS["CFD"]
@@ -179,8 +184,8 @@ def main(argv: list[str] | None = None) -> int:
             **figures,
             "wallSeconds": wall,
             "wallPerStepMs": 1e3 * wall / figures["steps"],
-            "loadAverageBefore": load_before,
-            "loadAverageAfter": list(os.getloadavg()),
+            "machineBefore": machine_before,
+            "machineAfter": machine_state(),
         },
         "coupledRunBeforeCheckpoint": {
             "window": coupled["window"],
